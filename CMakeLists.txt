@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(tpdm VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TPDM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TPDM_BUILD_BENCH "Build the benchmark program" ON)
+
+# Every dependency is a Debian package (see scripts/setup); nothing is downloaded.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(embree 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(FastFloat REQUIRED)
+find_package(OpenMP REQUIRED)
+
+add_library(tpdm
+  src/error.cpp
+  src/mesh.cpp
+  src/reading.cpp
+  src/read_off.cpp
+  src/read_obj.cpp
+  src/read_ply.cpp
+  src/read_stl.cpp
+  src/writing.cpp
+  src/adjacency.cpp
+  src/curvature_tensor.cpp
+  src/matching.cpp
+  src/roughness.cpp
+  src/tensor_distance.cpp
+  src/pooling.cpp
+  src/statistics.cpp
+  src/psychometric.cpp
+  src/components.cpp
+  src/compare.cpp
+  src/distance_map.cpp
+  src/distortion.cpp
+  src/parallel.cpp
+)
+target_include_directories(tpdm PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(tpdm
+  PUBLIC Eigen3::Eigen
+  PRIVATE embree FastFloat::fast_float OpenMP::OpenMP_CXX)
+target_include_directories(tpdm PRIVATE ${EMBREE_INCLUDE_DIRS})
+target_compile_options(tpdm PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(tpdm_cli apps/tpdm.cpp apps/commands.cpp)
+set_target_properties(tpdm_cli PROPERTIES OUTPUT_NAME tpdm)
+target_link_libraries(tpdm_cli PRIVATE tpdm CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(tpdm_cli PRIVATE -Wall -Wextra)
+target_compile_definitions(tpdm_cli PRIVATE TPDM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+if(TPDM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TPDM_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,194 @@
+#include "commands.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tpdm/tpdm.hpp"
+
+#ifndef TPDM_DATA_DIR
+#define TPDM_DATA_DIR "data"
+#endif
+
+namespace tpdm::app {
+
+namespace {
+
+struct Loaded {
+  Mesh mesh;
+  ReadReport report;
+};
+
+Loaded load(const std::string& path, const Common& common) {
+  Loaded l;
+  l.mesh = read_mesh(path, &l.report);
+  print_warnings(l.report.warnings, common);
+  return l;
+}
+
+nlohmann::json mesh_json(const std::string& path, const Mesh& m) {
+  return {{"file", path}, {"vertices", m.vertex_count()}, {"faces", m.triangle_count()}};
+}
+
+nlohmann::json options_json(const Options& o) {
+  return {{"radius_ratio", o.radius_ratio},
+          {"epsilon_ratio", o.epsilon_ratio},
+          {"anisotropy_threshold", o.anisotropy_threshold},
+          {"weight_min", o.weight_min},
+          {"weight_max", o.weight_max},
+          {"roughness_percentiles", {o.low_percentile, o.high_percentile}},
+          {"minkowski_p", o.minkowski_p},
+          {"score_a", o.score_a},
+          {"score_b", o.score_b},
+          {"fix_components", o.fix_components},
+          {"local_percentile", o.local_percentile}};
+}
+
+nlohmann::json stages_json(const StageSeconds& s) {
+  return {{"adjacency", s.adjacency},     {"curvature_reference", s.curvature_reference},
+          {"curvature_distorted", s.curvature_distorted}, {"roughness", s.roughness},
+          {"matching", s.matching},       {"distance", s.distance},
+          {"components", s.components},   {"pooling", s.pooling}};
+}
+
+void put(std::string& out, double v) {
+  char buf[32];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+}  // namespace
+
+void print_warnings(const std::vector<std::string>& warnings, const Common& common) {
+  if (common.quiet) return;
+  for (const std::string& w : warnings) std::fprintf(stderr, "tpdm: warning: %s\n", w.c_str());
+}
+
+int run_compare(const CompareArgs& a, const Common& common) {
+  const Loaded ref = load(a.reference, common);
+  const Loaded dist = load(a.distorted, common);
+  const Result r = compare(ref.mesh, dist.mesh, a.options);
+  print_warnings(r.warnings, common);
+  if (!a.map.empty()) {
+    const double lo = a.map_range.empty() ? 0.0 : a.map_range[0];
+    const double hi = a.map_range.empty() ? r.ltpdm_max : a.map_range[1];
+    write_distance_map(ref.mesh, r.ltpdm, lo, hi, a.map);
+  }
+  if (a.json) {
+    nlohmann::json j = {{"tpdm", r.tpdm},
+                        {"score", r.score},
+                        {"ltpdm_p95", r.ltpdm_p95},
+                        {"ltpdm_max", r.ltpdm_max},
+                        {"reference", mesh_json(a.reference, ref.mesh)},
+                        {"distorted", mesh_json(a.distorted, dist.mesh)},
+                        {"radius", r.radius},
+                        {"epsilon", r.epsilon},
+                        {"mean_ball_vertices", r.mean_ball_vertices},
+                        {"misprojected_vertices", r.misprojected},
+                        {"seconds", r.total_seconds},
+                        {"stages", stages_json(r.seconds)},
+                        {"threads", thread_count()},
+                        {"options", options_json(a.options)},
+                        {"warnings", r.warnings}};
+    if (!a.map.empty()) j["map"] = a.map;
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf("TPDM    %.6g   (eq. 6: 0 = no visible difference)\n", r.tpdm);
+  std::printf("score   %.6g   (eq. 7: psychometric scale, Phi(%g + %g * TPDM))\n", r.score, a.options.score_a,
+              a.options.score_b);
+  std::printf("LTPDM   p%g %.6g, max %.6g\n", a.options.local_percentile, r.ltpdm_p95, r.ltpdm_max);
+  std::printf("reference  %s: %zu vertices, %zu triangles\n", a.reference.c_str(), ref.mesh.vertex_count(),
+              ref.mesh.triangle_count());
+  std::printf("distorted  %s: %zu vertices, %zu triangles\n", a.distorted.c_str(), dist.mesh.vertex_count(),
+              dist.mesh.triangle_count());
+  std::printf("radius  %.6g (%g x reference diagonal), %.1f vertices per ball\n", r.radius, a.options.radius_ratio,
+              r.mean_ball_vertices);
+  if (r.misprojected) std::printf("repaired %zu vertices that project onto another component\n", r.misprojected);
+  if (!a.map.empty()) std::printf("map     %s\n", a.map.c_str());
+  std::printf("time    %.3f s\n", r.total_seconds);
+  return 0;
+}
+
+int run_curvature(const CurvatureArgs& a, const Common& common) {
+  Options o;
+  o.radius_ratio = a.radius_ratio;
+  validate(o);
+  const Loaded in = load(a.mesh, common);
+  const CurvatureField f = curvature_tensors(in.mesh, a.radius_ratio * bounding_box(in.mesh).diagonal());
+  std::string out = "vertex,kmin,kmax,dmin_x,dmin_y,dmin_z,dmax_x,dmax_y,dmax_z\n";
+  out.reserve(out.size() + f.size() * 120);
+  for (std::size_t v = 0; v < f.size(); ++v) {
+    out += std::to_string(v);
+    for (double x : {f.kmin[v], f.kmax[v], f.dmin[v][0], f.dmin[v][1], f.dmin[v][2], f.dmax[v][0], f.dmax[v][1],
+                     f.dmax[v][2]}) {
+      out += ',';
+      put(out, x);
+    }
+    out += '\n';
+  }
+  if (a.csv.empty() || a.csv == "-") {
+    std::fwrite(out.data(), 1, out.size(), stdout);
+  } else {
+    std::FILE* file = std::fopen(a.csv.c_str(), "wb");
+    if (!file || std::fwrite(out.data(), 1, out.size(), file) != out.size() || std::fclose(file) != 0)
+      throw Error(ErrorCode::output, a.csv + ": cannot write");
+    if (!common.quiet) std::fprintf(stderr, "tpdm: wrote %zu rows to %s\n", f.size(), a.csv.c_str());
+  }
+  return 0;
+}
+
+int run_demo(const DemoArgs& a, const Common& common) {
+  std::string path = a.mesh;
+  if (path.empty()) {
+    path = std::string(TPDM_DATA_DIR) + "/bimba.off";
+    if (!std::filesystem::exists(path)) path = "data/bimba.off";
+  }
+  const Loaded ref = load(path, common);
+  NoiseOptions noise;
+  noise.amplitude = a.amplitude;
+  noise.seed = 2014;
+  noise.region = Region::smooth;
+  const Mesh smooth = add_noise(ref.mesh, noise);
+  noise.region = Region::rough;
+  const Mesh rough = add_noise(ref.mesh, noise);
+  const Result rs = compare(ref.mesh, smooth);
+  const Result rr = compare(ref.mesh, rough);
+  auto rms = [&](const Mesh& m) {
+    double s = 0;
+    for (std::size_t v = 0; v < m.points.size(); ++v) s += (m.points[v] - ref.mesh.points[v]).squaredNorm();
+    return std::sqrt(s / static_cast<double>(m.points.size()));
+  };
+  if (!a.out_dir.empty()) {
+    std::filesystem::create_directories(a.out_dir);
+    write_mesh(smooth, a.out_dir + "/noise_smooth.ply");
+    write_mesh(rough, a.out_dir + "/noise_rough.ply");
+    const double hi = std::max(rs.ltpdm_max, rr.ltpdm_max);
+    write_distance_map(ref.mesh, rs.ltpdm, 0, hi, a.out_dir + "/map_smooth.ply");
+    write_distance_map(ref.mesh, rr.ltpdm, 0, hi, a.out_dir + "/map_rough.ply");
+  }
+  if (a.json) {
+    nlohmann::json j = {{"model", path},
+                        {"amplitude", a.amplitude},
+                        {"smooth", {{"tpdm", rs.tpdm}, {"score", rs.score}, {"rms_displacement", rms(smooth)}}},
+                        {"rough", {{"tpdm", rr.tpdm}, {"score", rr.score}, {"rms_displacement", rms(rough)}}}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf("Visual masking, as in Fig. 1 of the paper: the same noise (amplitude %g of the\n"
+              "bounding-box diagonal, along the normals) on half of the vertices of %s.\n\n",
+              a.amplitude, path.c_str());
+  std::printf("  noise in smooth regions:  TPDM %.4f  score %.3f  RMS displacement %.3g\n", rs.tpdm, rs.score,
+              rms(smooth));
+  std::printf("  noise in rough regions:   TPDM %.4f  score %.3f  RMS displacement %.3g\n\n", rr.tpdm, rr.score,
+              rms(rough));
+  std::printf("The geometric error is about the same; TPDM is %.1fx larger for the smooth-region\n"
+              "noise, which is the more visible one (rough regions mask it).\n",
+              rr.tpdm > 0 ? rs.tpdm / rr.tpdm : 0.0);
+  if (!a.out_dir.empty())
+    std::printf("\nWrote noise_smooth.ply, noise_rough.ply and their distance maps map_*.ply to %s\n",
+                a.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace tpdm::app

@@ -1,0 +1,45 @@
+// The sub-commands of the `tpdm` program: thin layers over the library.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tpdm/compare.hpp"
+
+namespace tpdm::app {
+
+struct Common {
+  int threads = 0;
+  bool quiet = false;
+};
+
+struct CompareArgs {
+  std::string reference, distorted;
+  bool json = false;
+  std::string map;
+  std::vector<double> map_range;  // empty or {lo, hi}
+  Options options;
+};
+
+struct CurvatureArgs {
+  std::string mesh;
+  std::string csv;  // empty: standard output
+  double radius_ratio = 0.005;
+};
+
+struct DemoArgs {
+  std::string mesh;     // empty: the Bimba model shipped with tpdm
+  std::string out_dir;  // empty: write nothing
+  double amplitude = 0.0025;
+  bool json = false;
+};
+
+int run_compare(const CompareArgs& args, const Common& common);
+int run_curvature(const CurvatureArgs& args, const Common& common);
+int run_demo(const DemoArgs& args, const Common& common);
+
+// Prints the read report's warnings on stderr unless quiet.
+void print_warnings(const std::vector<std::string>& warnings, const Common& common);
+
+}  // namespace tpdm::app

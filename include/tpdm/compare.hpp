@@ -1,0 +1,64 @@
+// TPDM end to end (paper Section 3, Fig. 4): matching, curvature tensors,
+// local tensor distance, roughness weighting, pooling, psychometric score.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tpdm/mesh.hpp"
+
+namespace tpdm {
+
+// Every constant of the paper, with the paper's value as default.
+struct Options {
+  double radius_ratio = 0.005;        // Sec. 3.2: ball radius / reference bounding-box diagonal
+  double epsilon_ratio = 0.05;        // eq. 3, 5: eps = ratio * mean (kmin+kmax)/2 of the reference
+  double anisotropy_threshold = 0.5;  // eq. 5: rho below it -> RW_gamma = 1
+  double weight_min = 0.1;            // eq. 4: RW in [weight_min, weight_max]
+  double weight_max = 1.0;
+  double low_percentile = 5;          // roughness mapped to weight_max (project's choice)
+  double high_percentile = 95;        // roughness mapped to weight_min (project's choice)
+  double minkowski_p = 2.5;           // eq. 6
+  double score_a = -1.14;             // eq. 7
+  double score_b = 11.47;             // eq. 7
+  bool fix_components = true;         // Sec. 4.1: median fill of misprojected vertices
+  double local_percentile = 95;       // Sec. 4.2: percentile of LTPDM reported as ltpdm_p95
+};
+
+// Throws tpdm::Error (usage) naming the first option out of its range.
+void validate(const Options& options);
+
+struct StageSeconds {
+  double adjacency = 0;
+  double curvature_reference = 0;
+  double curvature_distorted = 0;
+  double roughness = 0;
+  double matching = 0;
+  double distance = 0;
+  double components = 0;
+  double pooling = 0;
+};
+
+struct Result {
+  double tpdm = 0;        // eq. 6
+  double score = 0;       // eq. 7
+  double ltpdm_p95 = 0;   // options.local_percentile of LTPDM over the reference vertices
+  double ltpdm_max = 0;
+  std::vector<double> ltpdm;  // per reference vertex (0 for unreferenced ones)
+  double radius = 0;          // absolute ball radius of eq. 1
+  double epsilon = 0;         // absolute eps of eq. 3 and 5
+  double mean_ball_vertices = 0;   // average vertices per ball on the reference
+  std::size_t misprojected = 0;    // vertices repaired by the component fix
+  std::vector<std::string> warnings;
+  StageSeconds seconds;
+  double total_seconds = 0;
+};
+
+// Compares `distorted` against `reference`. Both meshes must be non-empty
+// (read_mesh guarantees it). Warns when they do not look aligned.
+Result compare(const Mesh& reference, const Mesh& distorted, const Options& options = {});
+
+// Warning text when the two boxes are far apart or of very different size; empty otherwise.
+std::string alignment_warning(const Mesh& reference, const Mesh& distorted);
+
+}  // namespace tpdm

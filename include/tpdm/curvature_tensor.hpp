@@ -1,0 +1,86 @@
+// Curvature tensor of Cohen-Steiner and Morvan (paper eq. 1), its principal
+// curvature amplitudes and directions (paper Section 2.3).
+//
+//   T(v) = 1/|B| * sum_e beta(e) |e ∩ B| ê êᵀ
+//
+// B is the ball of radius r around v; the sum runs over the edges with at
+// least one end inside B, each clipped to B; beta(e) is the signed dihedral
+// angle (positive where the surface is convex for outward faces, zero on
+// border, non-manifold and inconsistently oriented edges); |B| is the area of
+// the mesh inside the ball (triangles with a vertex inside, clipped exactly).
+// The ball is gathered by a breadth-first walk from v over the vertices inside.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "tpdm/adjacency.hpp"
+#include "tpdm/mesh.hpp"
+
+namespace tpdm {
+
+using Mat3 = Eigen::Matrix3d;
+
+// Per-edge data of eq. 1: signed dihedral angle, unit direction, length.
+struct EdgeGeometry {
+  std::vector<double> beta;
+  std::vector<Vec3> direction;  // from edge_vertices[e][0] to edge_vertices[e][1]
+  std::vector<double> length;
+};
+
+EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adjacency);
+
+// Signed dihedral angle at an edge a->b between triangle (a, b, c1) and
+// triangle (b, a, c2), in (-pi, pi]; the atan2 form.
+double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2);
+
+// Area of triangle (a, b, c) inside the ball (center, radius), exact: the ball
+// cuts the triangle's plane in a disk, intersected with the triangle.
+double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius);
+
+// Length of segment [p, q] inside the ball; exact for a convex ball and a
+// segment that starts inside (the only case eq. 1 needs).
+double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, double radius);
+
+// Reusable buffers of the ball walk (one per thread).
+struct BallWorkspace {
+  std::vector<Index> stamp;  // stamp[u] == v + 1 when u is visited from v
+  std::vector<Index> queue;
+};
+
+struct BallTensor {
+  Mat3 tensor = Mat3::Zero();  // T(v) of eq. 1
+  double area = 0;             // |B|
+  std::size_t vertices = 0;    // vertices inside the ball
+};
+
+// Eq. 1 at vertex v.
+BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adjacency, const EdgeGeometry& edges,
+                               const std::vector<double>& face_area, Index v, double radius,
+                               BallWorkspace& workspace);
+
+// Curvature amplitudes and directions from T. Of the three eigenvectors, the
+// one most aligned with the vertex normal is the normal; of the other two,
+// the eigenvector of the larger |eigenvalue| is the MINIMUM curvature
+// direction (the normal-cycle tensor swaps them). kmin <= kmax are the
+// absolute values of the two tangent eigenvalues.
+struct Principal {
+  double kmin = 0, kmax = 0;
+  Vec3 dmin = Vec3::UnitX(), dmax = Vec3::UnitY();
+};
+Principal principal_curvatures(const Mat3& tensor, const Vec3& normal);
+
+// Principal curvatures of every vertex (unreferenced vertices get zeros).
+struct CurvatureField {
+  std::vector<double> kmin, kmax;
+  std::vector<Vec3> dmin, dmax;
+  std::vector<Vec3> normal;             // area-weighted vertex normal
+  std::vector<std::uint32_t> ball_size;  // vertices inside each ball
+  std::size_t size() const { return kmin.size(); }
+};
+
+// Parallel over vertices; the result does not depend on the thread count.
+CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adjacency, double radius);
+CurvatureField curvature_tensors(const Mesh& mesh, double radius);
+
+}  // namespace tpdm

@@ -1,0 +1,32 @@
+// Errors raised by the library. Each carries an exit code for the command
+// and a one-line message of the form "FILE:LINE: what" (or "FILE: what").
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace tpdm {
+
+enum class ErrorCode : int {
+  internal = 1,   // a bug or an unexpected failure of a dependency
+  usage = 2,      // bad command line or bad option value
+  bad_input = 3,  // a mesh file that cannot be read or used
+  output = 4,     // an output file that cannot be written
+};
+
+class Error : public std::runtime_error {
+ public:
+  Error(ErrorCode code, const std::string& message)
+      : std::runtime_error(message), code_(code) {}
+  ErrorCode code() const noexcept { return code_; }
+
+ private:
+  ErrorCode code_;
+};
+
+// "path:line: message" (line 0 means: no line applies).
+[[noreturn]] void throw_input_error(const std::string& path, std::size_t line,
+                                    const std::string& message);
+
+}  // namespace tpdm

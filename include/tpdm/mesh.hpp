@@ -1,0 +1,47 @@
+// The plain mesh type: vertex positions and triangle indices, nothing else.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace tpdm {
+
+using Vec3 = Eigen::Vector3d;
+using Index = std::uint32_t;
+using Triangle = std::array<Index, 3>;
+
+struct Mesh {
+  std::vector<Vec3> points;
+  std::vector<Triangle> triangles;
+
+  std::size_t vertex_count() const { return points.size(); }
+  std::size_t triangle_count() const { return triangles.size(); }
+};
+
+struct BoundingBox {
+  Vec3 min = Vec3::Constant(0.0);
+  Vec3 max = Vec3::Constant(0.0);
+  Vec3 center() const { return 0.5 * (min + max); }
+  double diagonal() const { return (max - min).norm(); }
+};
+
+// Box of the vertices referenced by at least one triangle (unreferenced
+// vertices are ignored everywhere in tpdm).
+BoundingBox bounding_box(const Mesh& mesh);
+
+// referenced[v] != 0 when some triangle uses vertex v.
+std::vector<std::uint8_t> referenced_vertices(const Mesh& mesh);
+
+// Area of each triangle.
+std::vector<double> triangle_areas(const Mesh& mesh);
+
+// Area-weighted vertex normals (unit; zero for unreferenced vertices).
+std::vector<Vec3> vertex_normals(const Mesh& mesh);
+
+// s_i of eq. 6: one third of the total area of the triangles around vertex i.
+std::vector<double> vertex_areas(const Mesh& mesh);
+
+}  // namespace tpdm

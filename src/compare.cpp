@@ -1,0 +1,166 @@
+// The TPDM pipeline of Fig. 4, stage by stage.
+#include "tpdm/compare.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "tpdm/adjacency.hpp"
+#include "tpdm/components.hpp"
+#include "tpdm/curvature_tensor.hpp"
+#include "tpdm/error.hpp"
+#include "tpdm/matching.hpp"
+#include "tpdm/pooling.hpp"
+#include "tpdm/psychometric.hpp"
+#include "tpdm/roughness.hpp"
+#include "tpdm/statistics.hpp"
+#include "tpdm/tensor_distance.hpp"
+
+namespace tpdm {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw Error(ErrorCode::usage, "invalid option: " + what);
+}
+
+std::vector<std::uint8_t> used_mask(const Adjacency& adj) {
+  const std::size_t nv = adj.face_offset.size() - 1;
+  std::vector<std::uint8_t> m(nv);
+  for (std::size_t v = 0; v < nv; ++v) m[v] = adj.face_offset[v] != adj.face_offset[v + 1];
+  return m;
+}
+
+std::string edge_warning(const char* which, const Adjacency& adj) {
+  const EdgeCounts c = count_edges(adj);
+  if (c.non_manifold == 0 && c.inconsistent == 0) return {};
+  std::ostringstream s;
+  s << which << " mesh: " << c.non_manifold << " non-manifold edges and " << c.inconsistent
+    << " edges between triangles of opposite orientation carry no dihedral angle";
+  return s.str();
+}
+
+}  // namespace
+
+void validate(const Options& o) {
+  require(std::isfinite(o.radius_ratio) && o.radius_ratio > 0, "radius ratio must be > 0");
+  require(std::isfinite(o.epsilon_ratio) && o.epsilon_ratio >= 0, "epsilon ratio must be >= 0");
+  require(std::isfinite(o.anisotropy_threshold), "anisotropy threshold must be finite");
+  require(std::isfinite(o.weight_min) && std::isfinite(o.weight_max) && 0 <= o.weight_min &&
+              o.weight_min <= o.weight_max,
+          "weights need 0 <= min <= max");
+  require(0 <= o.low_percentile && o.low_percentile < o.high_percentile && o.high_percentile <= 100,
+          "percentiles need 0 <= low < high <= 100");
+  require(std::isfinite(o.minkowski_p) && o.minkowski_p >= 1, "Minkowski exponent must be >= 1");
+  require(std::isfinite(o.score_a) && std::isfinite(o.score_b), "score parameters must be finite");
+  require(0 <= o.local_percentile && o.local_percentile <= 100, "local percentile must be in [0, 100]");
+}
+
+std::string alignment_warning(const Mesh& reference, const Mesh& distorted) {
+  const BoundingBox a = bounding_box(reference);
+  const BoundingBox b = bounding_box(distorted);
+  const double da = a.diagonal(), db = b.diagonal();
+  const double offset = (a.center() - b.center()).norm();
+  const bool far = offset > 0.25 * std::max(da, db);
+  const bool sized = db < 0.5 * da || db > 2.0 * da;
+  if (!far && !sized) return {};
+  std::ostringstream s;
+  s << "the meshes do not look aligned (bounding-box centres " << offset << " apart, diagonals " << da
+    << " and " << db << "): the vertex matching, and so TPDM, is then meaningless";
+  return s.str();
+}
+
+Result compare(const Mesh& reference, const Mesh& distorted, const Options& o) {
+  validate(o);
+  if (reference.triangles.empty() || distorted.triangles.empty())
+    throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
+  const auto start = Clock::now();
+  Result res;
+  if (auto w = alignment_warning(reference, distorted); !w.empty()) res.warnings.push_back(w);
+
+  auto t = Clock::now();
+  const Adjacency ref_adj = build_adjacency(reference);
+  const Adjacency dist_adj = build_adjacency(distorted);
+  res.seconds.adjacency = since(t);
+  for (auto [name, adj] : {std::pair{"reference", &ref_adj}, std::pair{"distorted", &dist_adj}})
+    if (auto w = edge_warning(name, *adj); !w.empty()) res.warnings.push_back(w);
+  const std::vector<std::uint8_t> used = used_mask(ref_adj);
+
+  // Eq. 1 on both meshes, with the radius of the reference (Sec. 3.2).
+  res.radius = o.radius_ratio * bounding_box(reference).diagonal();
+  t = Clock::now();
+  const CurvatureField ref_field = curvature_tensors(reference, ref_adj, res.radius);
+  res.seconds.curvature_reference = since(t);
+  t = Clock::now();
+  const CurvatureField dist_field = curvature_tensors(distorted, dist_adj, res.radius);
+  res.seconds.curvature_distorted = since(t);
+
+  // eps: a fraction of the average mean curvature of the reference (eq. 3, 5).
+  double hsum = 0, ballsum = 0;
+  std::size_t nused = 0;
+  for (std::size_t v = 0; v < reference.points.size(); ++v) {
+    if (!used[v]) continue;
+    hsum += 0.5 * (ref_field.kmin[v] + ref_field.kmax[v]);
+    ballsum += ref_field.ball_size[v];
+    ++nused;
+  }
+  res.epsilon = o.epsilon_ratio * hsum / static_cast<double>(nused);
+  res.mean_ball_vertices = ballsum / static_cast<double>(nused);
+
+  // Sec. 3.3: masking weights on the reference.
+  t = Clock::now();
+  RoughnessOptions ro;
+  ro.epsilon = res.epsilon;
+  ro.anisotropy_threshold = o.anisotropy_threshold;
+  ro.weight_min = o.weight_min;
+  ro.weight_max = o.weight_max;
+  ro.low_percentile = o.low_percentile;
+  ro.high_percentile = o.high_percentile;
+  const std::vector<double> weight = roughness_weights(reference, ref_adj, ref_field, ro).weight();
+  res.seconds.roughness = since(t);
+
+  // Sec. 3.1: projection of the reference vertices onto the distorted surface.
+  t = Clock::now();
+  std::vector<SurfacePoint> matches;
+  {
+    const SurfaceIndex index(distorted);
+    matches = project_points(index, reference.points, used);
+  }
+  res.seconds.matching = since(t);
+
+  // Eq. 2-4.
+  t = Clock::now();
+  res.ltpdm = local_perceptual_distances(distorted, ref_field, dist_field, matches, weight, res.epsilon, used);
+  res.seconds.distance = since(t);
+
+  // Sec. 4.1: vertices that a self-comparison already projects onto another component.
+  if (o.fix_components) {
+    t = Clock::now();
+    const SurfaceIndex self(reference);
+    const std::vector<SurfacePoint> self_matches = project_points(self, reference.points, used, 0.0);
+    const std::vector<double> self_ltpdm =
+        local_perceptual_distances(reference, ref_field, ref_field, self_matches, weight, res.epsilon, used);
+    const std::vector<std::uint8_t> flags = misprojected_vertices(self_ltpdm);
+    res.misprojected = static_cast<std::size_t>(std::accumulate(flags.begin(), flags.end(), std::size_t{0}));
+    if (res.misprojected > 0) res.ltpdm = median_fill(res.ltpdm, flags, ref_adj);
+    res.seconds.components = since(t);
+  }
+
+  // Eq. 6 and 7.
+  t = Clock::now();
+  res.tpdm = minkowski_pooling(res.ltpdm, vertex_areas(reference), o.minkowski_p);
+  res.score = psychometric_score(res.tpdm, o.score_a, o.score_b);
+  res.ltpdm_p95 = percentile(res.ltpdm, o.local_percentile, used);
+  res.ltpdm_max = 0;
+  for (double x : res.ltpdm) res.ltpdm_max = std::max(res.ltpdm_max, x);
+  res.seconds.pooling = since(t);
+  res.total_seconds = since(start);
+  return res;
+}
+
+}  // namespace tpdm

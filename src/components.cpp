@@ -1,0 +1,30 @@
+// Section 4.1 (compression database): repair of misprojected vertices.
+#include "tpdm/components.hpp"
+
+#include "tpdm/statistics.hpp"
+
+namespace tpdm {
+
+std::vector<std::uint8_t> misprojected_vertices(std::span<const double> self_ltpdm) {
+  std::vector<std::uint8_t> flags(self_ltpdm.size(), 0);
+  for (std::size_t i = 0; i < self_ltpdm.size(); ++i) flags[i] = self_ltpdm[i] != 0;
+  return flags;
+}
+
+std::vector<double> median_fill(std::span<const double> ltpdm, std::span<const std::uint8_t> flags,
+                                const Adjacency& adj) {
+  std::vector<double> out(ltpdm.begin(), ltpdm.end());
+  std::vector<double> buffer;
+  for (std::size_t i = 0; i < ltpdm.size(); ++i) {
+    if (!flags[i]) continue;
+    buffer.clear();
+    for (Index j : adj.neighbours(static_cast<Index>(i)))
+      if (!flags[j]) buffer.push_back(ltpdm[j]);
+    if (buffer.empty())
+      for (Index j : adj.neighbours(static_cast<Index>(i))) buffer.push_back(ltpdm[j]);
+    out[i] = median_in_place(buffer);
+  }
+  return out;
+}
+
+}  // namespace tpdm

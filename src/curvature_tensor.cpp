@@ -1,0 +1,228 @@
+// Eq. 1 (Cohen-Steiner and Morvan) and the principal curvatures of Section 2.3.
+#include "tpdm/curvature_tensor.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+namespace tpdm {
+
+double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2) {
+  const Vec3 e = b - a;
+  const Vec3 n1 = e.cross(c1 - a);         // normal of (a, b, c1)
+  const Vec3 n2 = (a - b).cross(c2 - b);   // normal of (b, a, c2)
+  return std::atan2(e.dot(n1.cross(n2)) / e.norm(), n1.dot(n2));
+}
+
+EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adj) {
+  const std::size_t ne = adj.edge_count();
+  EdgeGeometry g;
+  g.beta.assign(ne, 0.0);
+  g.direction.resize(ne);
+  g.length.resize(ne);
+#pragma omp parallel for schedule(static)
+  for (std::size_t e = 0; e < ne; ++e) {
+    const auto [ia, ib] = adj.edge_vertices[e];
+    const Vec3& a = mesh.points[ia];
+    const Vec3& b = mesh.points[ib];
+    const Vec3 d = b - a;
+    g.length[e] = d.norm();
+    g.direction[e] = d / g.length[e];
+    if (adj.edge_kind[e] != EdgeKind::interior) continue;
+    // edge_faces[e][0] runs a->b, edge_faces[e][1] runs b->a.
+    auto opposite = [&](Index f) {
+      const Triangle& t = mesh.triangles[f];
+      for (Index v : t)
+        if (v != ia && v != ib) return v;
+      return t[0];
+    };
+    g.beta[e] = dihedral_angle(a, b, mesh.points[opposite(adj.edge_faces[e][0])],
+                               mesh.points[opposite(adj.edge_faces[e][1])]);
+  }
+  return g;
+}
+
+namespace {
+
+// Signed area of triangle (0, A, B) ∩ disk(0, R) in the plane of unit normal n.
+double wedge_disk_area(const Vec3& A, const Vec3& B, double R2, const Vec3& n) {
+  auto sector = [&](const Vec3& x, const Vec3& y) { return 0.5 * R2 * std::atan2(n.dot(x.cross(y)), x.dot(y)); };
+  const Vec3 D = B - A;
+  const double a = D.squaredNorm();
+  if (a == 0) return 0;
+  const double bq = A.dot(D);
+  const double c = A.squaredNorm() - R2;
+  const double disc = bq * bq - a * c;
+  if (disc <= 0) return sector(A, B);  // the line misses the disk
+  const double s = std::sqrt(disc);
+  const double t1 = std::clamp((-bq - s) / a, 0.0, 1.0);
+  const double t2 = std::clamp((-bq + s) / a, 0.0, 1.0);
+  const Vec3 P1 = A + t1 * D;
+  const Vec3 P2 = A + t2 * D;
+  return sector(A, P1) + 0.5 * n.dot(P1.cross(P2)) + sector(P2, B);
+}
+
+}  // namespace
+
+double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius) {
+  Vec3 n = (b - a).cross(c - a);
+  const double len = n.norm();
+  if (len == 0) return 0;
+  n /= len;
+  const double d = (center - a).dot(n);
+  const double R2 = radius * radius - d * d;
+  if (R2 <= 0) return 0;
+  const Vec3 o = center - d * n;
+  const double total = wedge_disk_area(a - o, b - o, R2, n) + wedge_disk_area(b - o, c - o, R2, n) +
+                       wedge_disk_area(c - o, a - o, R2, n);
+  return std::abs(total);
+}
+
+double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, double radius) {
+  const Vec3 d = q - p;
+  const double a = d.squaredNorm();
+  if (a == 0) return 0;
+  const Vec3 m = p - center;
+  const double b = m.dot(d);
+  const double c = m.squaredNorm() - radius * radius;
+  const double disc = b * b - a * c;
+  if (disc <= 0) return 0;
+  const double s = std::sqrt(disc);
+  const double t0 = std::clamp((-b - s) / a, 0.0, 1.0);
+  const double t1 = std::clamp((-b + s) / a, 0.0, 1.0);
+  return (t1 - t0) * std::sqrt(a);
+}
+
+BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const EdgeGeometry& edges,
+                               const std::vector<double>& face_area, Index v, double radius,
+                               BallWorkspace& ws) {
+  const Vec3& c = mesh.points[v];
+  const double r2 = radius * radius;
+  const Index mark = v + 1;
+  auto inside = [&](Index u) { return (mesh.points[u] - c).squaredNorm() <= r2; };
+  // Symmetric accumulator: xx, yy, zz, xy, xz, yz.
+  double t[6] = {0, 0, 0, 0, 0, 0};
+  double area = 0;
+  ws.queue.clear();
+  ws.queue.push_back(v);
+  ws.stamp[v] = mark;
+  for (std::size_t qi = 0; qi < ws.queue.size(); ++qi) {
+    const Index u = ws.queue[qi];
+    const auto ring = adj.neighbours(u);
+    const auto ring_edges = adj.neighbour_edges(u);
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const Index w = ring[k];
+      const Index e = ring_edges[k];
+      double len;
+      if (inside(w)) {
+        if (ws.stamp[w] != mark) {
+          ws.stamp[w] = mark;
+          ws.queue.push_back(w);
+        }
+        if (u > w) continue;  // counted from the smaller end
+        len = edges.length[e];
+      } else {
+        len = segment_ball_length(mesh.points[u], mesh.points[w], c, radius);
+      }
+      const double beta = edges.beta[e];
+      if (beta == 0) continue;
+      const Vec3& d = edges.direction[e];
+      const double s = beta * len;
+      t[0] += s * d[0] * d[0];
+      t[1] += s * d[1] * d[1];
+      t[2] += s * d[2] * d[2];
+      t[3] += s * d[0] * d[1];
+      t[4] += s * d[0] * d[2];
+      t[5] += s * d[1] * d[2];
+    }
+    for (Index f : adj.faces(u)) {
+      // Each triangle once: from the smallest-index vertex of it inside the ball.
+      const Triangle& tri = mesh.triangles[f];
+      bool all = true;
+      bool first = true;
+      for (Index x : tri) {
+        if (x == u) continue;
+        if (inside(x)) {
+          if (x < u) first = false;
+        } else {
+          all = false;
+        }
+      }
+      if (!first) continue;
+      area += all ? face_area[f]
+                  : triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], c, radius);
+    }
+  }
+  BallTensor out;
+  out.area = area;
+  out.vertices = ws.queue.size();
+  if (area > 0) {
+    const double inv = 1.0 / area;
+    out.tensor << t[0], t[3], t[4], t[3], t[1], t[5], t[4], t[5], t[2];
+    out.tensor *= inv;
+  }
+  return out;
+}
+
+Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
+  Eigen::SelfAdjointEigenSolver<Mat3> solver(tensor);
+  const Vec3 lambda = solver.eigenvalues();
+  const Mat3& vec = solver.eigenvectors();
+  int in = 0;
+  double best = -1;
+  for (int k = 0; k < 3; ++k) {
+    const double a = std::abs(vec.col(k).dot(normal));
+    if (a > best) {
+      best = a;
+      in = k;
+    }
+  }
+  const int i = (in + 1) % 3;
+  const int j = (in + 2) % 3;
+  // Larger |eigenvalue| -> minimum curvature direction.
+  const bool i_larger = std::abs(lambda[i]) >= std::abs(lambda[j]);
+  const int big = i_larger ? i : j;
+  const int small = i_larger ? j : i;
+  Principal p;
+  p.kmin = std::abs(lambda[small]);
+  p.kmax = std::abs(lambda[big]);
+  p.dmin = vec.col(big);
+  p.dmax = vec.col(small);
+  return p;
+}
+
+CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double radius) {
+  const std::size_t nv = mesh.points.size();
+  const EdgeGeometry edges = edge_geometry(mesh, adj);
+  const std::vector<double> face_area = triangle_areas(mesh);
+  CurvatureField field;
+  field.kmin.assign(nv, 0.0);
+  field.kmax.assign(nv, 0.0);
+  field.dmin.assign(nv, Vec3::UnitX());
+  field.dmax.assign(nv, Vec3::UnitY());
+  field.normal = vertex_normals(mesh);
+  field.ball_size.assign(nv, 0);
+#pragma omp parallel
+  {
+    BallWorkspace ws;
+    ws.stamp.assign(nv, 0);
+    ws.queue.reserve(256);
+#pragma omp for schedule(dynamic, 512)
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;  // unreferenced
+      const BallTensor b = curvature_tensor_at(mesh, adj, edges, face_area, static_cast<Index>(v), radius, ws);
+      const Principal p = principal_curvatures(b.tensor, field.normal[v]);
+      field.kmin[v] = p.kmin;
+      field.kmax[v] = p.kmax;
+      field.dmin[v] = p.dmin;
+      field.dmax[v] = p.dmax;
+      field.ball_size[v] = static_cast<std::uint32_t>(b.vertices);
+    }
+  }
+  return field;
+}
+
+CurvatureField curvature_tensors(const Mesh& mesh, double radius) {
+  return curvature_tensors(mesh, build_adjacency(mesh), radius);
+}
+
+}  // namespace tpdm

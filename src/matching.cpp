@@ -1,0 +1,178 @@
+// Section 3.1: closest-point projection of the reference vertices.
+#include "tpdm/matching.hpp"
+
+#include <embree3/rtcore.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "tpdm/error.hpp"
+
+namespace tpdm {
+
+double closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+                                 std::array<double, 3>& bary) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) {
+    bary = {1, 0, 0};
+    return ap.squaredNorm();
+  }
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) {
+    bary = {0, 1, 0};
+    return bp.squaredNorm();
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    bary = {1 - v, v, 0};
+    return (p - (a + v * ab)).squaredNorm();
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) {
+    bary = {0, 0, 1};
+    return cp.squaredNorm();
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    bary = {1 - w, 0, w};
+    return (p - (a + w * ac)).squaredNorm();
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    bary = {0, 1 - w, w};
+    return (p - (b + w * (c - b))).squaredNorm();
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  bary = {1 - v - w, v, w};
+  return (p - (a + v * ab + w * ac)).squaredNorm();
+}
+
+struct SurfaceIndex::Impl {
+  const Mesh* mesh = nullptr;
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  double scale = 0;  // largest |coordinate|, for the float padding
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+namespace {
+
+struct QueryState {
+  const Mesh* mesh;
+  Vec3 p;
+  double pad;
+  double best_d2;
+  SurfacePoint best;
+};
+
+bool query_callback(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<QueryState*>(args->userPtr);
+  const Index f = args->primID;
+  const Triangle& t = s->mesh->triangles[f];
+  std::array<double, 3> bary;
+  const double d2 = closest_point_on_triangle(s->p, s->mesh->points[t[0]], s->mesh->points[t[1]],
+                                              s->mesh->points[t[2]], bary);
+  if (d2 < s->best_d2 || (d2 == s->best_d2 && f < s->best.face)) {
+    s->best_d2 = d2;
+    s->best.face = f;
+    s->best.bary = bary;
+    // Shrink the search, padded for the float boxes and float query point so
+    // that no candidate at the same exact distance is culled.
+    const float r = static_cast<float>(std::sqrt(d2) * (1 + 1e-6) + s->pad);
+    if (r < args->query->radius) {
+      args->query->radius = r;
+      return true;
+    }
+  }
+  return false;
+}
+
+void check_device(RTCDevice device, const char* what) {
+  const RTCError err = rtcGetDeviceError(device);
+  if (err != RTC_ERROR_NONE)
+    throw Error(ErrorCode::internal, std::string("Embree failed while ") + what + " (error " +
+                                         std::to_string(static_cast<int>(err)) + ")");
+}
+
+}  // namespace
+
+SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
+  impl_->mesh = &mesh;
+  const std::string config = "threads=" + std::to_string(std::max(1, omp_get_max_threads()));
+  impl_->device = rtcNewDevice(config.c_str());
+  if (!impl_->device) throw Error(ErrorCode::internal, "cannot create an Embree device");
+  RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                         3 * sizeof(float), mesh.points.size()));
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                            3 * sizeof(unsigned), mesh.triangles.size()));
+  check_device(impl_->device, "allocating buffers");
+  double scale = 0;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    for (int k = 0; k < 3; ++k) {
+      vb[3 * v + k] = static_cast<float>(mesh.points[v][k]);
+      scale = std::max(scale, std::abs(mesh.points[v][k]));
+    }
+  }
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) ib[3 * f + k] = mesh.triangles[f][k];
+  impl_->scale = scale;
+  rtcCommitGeometry(geom);
+  impl_->scene = rtcNewScene(impl_->device);
+  rtcAttachGeometry(impl_->scene, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(impl_->scene);
+  check_device(impl_->device, "building the BVH");
+}
+
+SurfaceIndex::~SurfaceIndex() = default;
+
+SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance) const {
+  QueryState s;
+  s.mesh = impl_->mesh;
+  s.p = p;
+  // float rounding of the boxes and of the query point: a few ulps of the coordinates
+  s.pad = 1e-6 * (impl_->scale + p.cwiseAbs().maxCoeff()) + 1e-30;
+  s.best_d2 = std::isfinite(max_distance) ? max_distance * max_distance : std::numeric_limits<double>::infinity();
+  s.best.face = std::numeric_limits<Index>::max();
+  RTCPointQuery q;
+  q.x = static_cast<float>(p[0]);
+  q.y = static_cast<float>(p[1]);
+  q.z = static_cast<float>(p[2]);
+  q.time = 0;
+  q.radius = std::isfinite(max_distance) ? static_cast<float>(max_distance * (1 + 1e-6) + s.pad)
+                                         : std::numeric_limits<float>::infinity();
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(impl_->scene, &q, &context, query_callback, &s);
+  if (s.best.face == std::numeric_limits<Index>::max()) return SurfacePoint{0, {1, 0, 0}, std::numeric_limits<double>::infinity()};
+  s.best.distance = std::sqrt(s.best_d2);
+  return s.best;
+}
+
+std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<const Vec3> points,
+                                         std::span<const std::uint8_t> active, double max_distance) {
+  std::vector<SurfacePoint> out(points.size());
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(points.size());
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (!active.empty() && !active[static_cast<std::size_t>(i)]) continue;
+    out[static_cast<std::size_t>(i)] = index.closest(points[static_cast<std::size_t>(i)], max_distance);
+  }
+  return out;
+}
+
+}  // namespace tpdm

@@ -1,0 +1,62 @@
+#include "tpdm/mesh.hpp"
+
+#include <limits>
+
+namespace tpdm {
+
+BoundingBox bounding_box(const Mesh& mesh) {
+  const auto used = referenced_vertices(mesh);
+  BoundingBox box;
+  box.min = Vec3::Constant(std::numeric_limits<double>::infinity());
+  box.max = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  bool any = false;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    if (!used[v]) continue;
+    box.min = box.min.cwiseMin(mesh.points[v]);
+    box.max = box.max.cwiseMax(mesh.points[v]);
+    any = true;
+  }
+  if (!any) box = BoundingBox{};
+  return box;
+}
+
+std::vector<std::uint8_t> referenced_vertices(const Mesh& mesh) {
+  std::vector<std::uint8_t> used(mesh.points.size(), 0);
+  for (const Triangle& t : mesh.triangles)
+    for (Index v : t) used[v] = 1;
+  return used;
+}
+
+std::vector<double> triangle_areas(const Mesh& mesh) {
+  std::vector<double> area(mesh.triangles.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    const Vec3& a = mesh.points[t[0]];
+    area[f] = 0.5 * (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a).norm();
+  }
+  return area;
+}
+
+std::vector<Vec3> vertex_normals(const Mesh& mesh) {
+  std::vector<Vec3> normal(mesh.points.size(), Vec3::Zero());
+  for (const Triangle& t : mesh.triangles) {
+    const Vec3& a = mesh.points[t[0]];
+    const Vec3 n = (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a);  // 2 * area * unit normal
+    for (Index v : t) normal[v] += n;
+  }
+  for (Vec3& n : normal) {
+    const double len = n.norm();
+    if (len > 0) n /= len;
+  }
+  return normal;
+}
+
+std::vector<double> vertex_areas(const Mesh& mesh) {
+  const auto area = triangle_areas(mesh);
+  std::vector<double> s(mesh.points.size(), 0.0);
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (Index v : mesh.triangles[f]) s[v] += area[f] / 3.0;
+  return s;
+}
+
+}  // namespace tpdm

@@ -1,0 +1,279 @@
+// PLY: ascii, binary_little_endian and binary_big_endian. Reads x, y, z of
+// "vertex" and the index list ("vertex_indices" or "vertex_index") of "face";
+// every other element and property is parsed and skipped.
+#include <bit>
+#include <cstring>
+#include <vector>
+
+#include "reading_detail.hpp"
+
+namespace tpdm::detail {
+
+namespace {
+
+enum class PlyType { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
+
+struct PlyProperty {
+  std::string name;
+  PlyType type = PlyType::float32;
+  bool is_list = false;
+  PlyType count_type = PlyType::uint8;
+};
+
+struct PlyElement {
+  std::string name;
+  std::size_t count = 0;
+  std::size_t line = 0;
+  std::vector<PlyProperty> properties;
+};
+
+bool type_from_name(std::string_view s, PlyType* type) {
+  static const struct { const char* a; const char* b; PlyType t; } table[] = {
+      {"char", "int8", PlyType::int8},       {"uchar", "uint8", PlyType::uint8},
+      {"short", "int16", PlyType::int16},    {"ushort", "uint16", PlyType::uint16},
+      {"int", "int32", PlyType::int32},      {"uint", "uint32", PlyType::uint32},
+      {"float", "float32", PlyType::float32}, {"double", "float64", PlyType::float64}};
+  for (const auto& e : table)
+    if (s == e.a || s == e.b) {
+      *type = e.t;
+      return true;
+    }
+  return false;
+}
+
+std::size_t type_size(PlyType t) {
+  switch (t) {
+    case PlyType::int8: case PlyType::uint8: return 1;
+    case PlyType::int16: case PlyType::uint16: return 2;
+    case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
+    case PlyType::float64: return 8;
+  }
+  return 1;
+}
+
+bool is_integer_type(PlyType t) { return t != PlyType::float32 && t != PlyType::float64; }
+
+// Reads binary values with bounds checks and the file's byte order.
+class BinaryReader {
+ public:
+  BinaryReader(const char* p, const char* end, bool big_endian, const std::string& name)
+      : p_(p), end_(end), swap_(big_endian != (std::endian::native == std::endian::big)), name_(name) {}
+
+  std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
+
+  double read(PlyType t, const char* what) {
+    const std::size_t n = type_size(t);
+    if (remaining() < n) throw_input_error(name_, 0, std::string("truncated file: data ends inside ") + what);
+    unsigned char b[8];
+    std::memcpy(b, p_, n);
+    p_ += n;
+    if (swap_)
+      for (std::size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
+    switch (t) {
+      case PlyType::int8: { std::int8_t v; std::memcpy(&v, b, 1); return v; }
+      case PlyType::uint8: { std::uint8_t v; std::memcpy(&v, b, 1); return v; }
+      case PlyType::int16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+      case PlyType::uint16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+      case PlyType::int32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+      case PlyType::uint32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
+      case PlyType::float32: { float v; std::memcpy(&v, b, 4); return v; }
+      case PlyType::float64: { double v; std::memcpy(&v, b, 8); return v; }
+    }
+    return 0.0;
+  }
+
+ private:
+  const char* p_;
+  const char* end_;
+  bool swap_;
+  const std::string& name_;
+};
+
+struct Header {
+  enum class Format { ascii, little, big } format = Format::ascii;
+  std::vector<PlyElement> elements;
+  std::size_t body_offset = 0;
+  std::size_t body_line = 0;
+};
+
+Header parse_header(const std::string& bytes, const std::string& name) {
+  Header h;
+  const std::size_t end_pos = bytes.find("end_header");
+  if (bytes.compare(0, 3, "ply") != 0) throw_input_error(name, 1, "not a PLY file: missing 'ply' magic");
+  if (end_pos == std::string::npos) throw_input_error(name, 0, "truncated PLY header: no 'end_header'");
+  TextCursor in(bytes.data(), bytes.data() + end_pos, name);
+  in.next_line();  // "ply"
+  bool have_format = false;
+  while (!in.at_end()) {
+    const std::string_view key = in.token_on_line();
+    if (key == "format") {
+      const std::string_view f = in.token_on_line();
+      if (f == "ascii") h.format = Header::Format::ascii;
+      else if (f == "binary_little_endian") h.format = Header::Format::little;
+      else if (f == "binary_big_endian") h.format = Header::Format::big;
+      else in.fail("unknown PLY format '" + std::string(f.substr(0, 40)) + "'");
+      have_format = true;
+    } else if (key == "element") {
+      PlyElement e;
+      e.name = std::string(in.token_on_line());
+      const long long count = parse_integer(in, in.token_on_line(), "an element count");
+      if (count < 0) in.fail("negative element count");
+      if (static_cast<unsigned long long>(count) > bytes.size()) in.fail("element count larger than the file");
+      e.count = static_cast<std::size_t>(count);
+      e.line = in.line();
+      h.elements.push_back(std::move(e));
+    } else if (key == "property") {
+      if (h.elements.empty()) in.fail("property before any element");
+      PlyProperty prop;
+      std::string_view t = in.token_on_line();
+      if (t == "list") {
+        prop.is_list = true;
+        if (!type_from_name(in.token_on_line(), &prop.count_type)) in.fail("unknown PLY list count type");
+        if (!is_integer_type(prop.count_type)) in.fail("PLY list count type must be an integer");
+        t = in.token_on_line();
+      }
+      if (!type_from_name(t, &prop.type)) in.fail("unknown PLY property type '" + std::string(t.substr(0, 40)) + "'");
+      prop.name = std::string(in.token_on_line());
+      if (prop.name.empty()) in.fail("property without a name");
+      h.elements.back().properties.push_back(std::move(prop));
+    } else if (!key.empty() && key != "comment" && key != "obj_info") {
+      in.fail("unexpected PLY header line '" + std::string(key.substr(0, 40)) + "'");
+    }
+    in.next_line();
+  }
+  if (!have_format) throw_input_error(name, 0, "PLY header has no 'format' line");
+  h.body_line = in.line() + 1;
+  std::size_t pos = end_pos + std::strlen("end_header");
+  if (pos < bytes.size() && bytes[pos] == '\r') ++pos;
+  if (pos < bytes.size() && bytes[pos] == '\n') ++pos;
+  h.body_offset = pos;
+  return h;
+}
+
+// Where x, y, z and the face list sit in their elements.
+struct Layout {
+  int vertex_element = -1, face_element = -1;
+  int x = -1, y = -1, z = -1, indices = -1;
+};
+
+Layout find_layout(const Header& h, const std::string& name) {
+  Layout l;
+  for (std::size_t e = 0; e < h.elements.size(); ++e) {
+    const PlyElement& el = h.elements[e];
+    if (el.name == "vertex" && l.vertex_element < 0) {
+      l.vertex_element = static_cast<int>(e);
+      for (std::size_t k = 0; k < el.properties.size(); ++k) {
+        const PlyProperty& p = el.properties[k];
+        if (p.is_list) continue;
+        if (p.name == "x") l.x = static_cast<int>(k);
+        if (p.name == "y") l.y = static_cast<int>(k);
+        if (p.name == "z") l.z = static_cast<int>(k);
+      }
+      if (l.x < 0 || l.y < 0 || l.z < 0) throw_input_error(name, el.line, "PLY vertex element lacks x, y or z");
+    } else if (el.name == "face" && l.face_element < 0) {
+      l.face_element = static_cast<int>(e);
+      for (std::size_t k = 0; k < el.properties.size(); ++k) {
+        const PlyProperty& p = el.properties[k];
+        if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) l.indices = static_cast<int>(k);
+      }
+      if (l.indices < 0) throw_input_error(name, el.line, "PLY face element lacks a 'vertex_indices' list");
+      if (!is_integer_type(el.properties[static_cast<std::size_t>(l.indices)].type))
+        throw_input_error(name, el.line, "PLY face indices must be integers");
+    }
+  }
+  if (l.vertex_element < 0) throw_input_error(name, 0, "empty mesh: PLY file has no vertex element");
+  if (l.face_element < 0) throw_input_error(name, 0, "empty mesh: PLY file has no face element");
+  return l;
+}
+
+// Gives the body's values one by one, whatever the encoding.
+class ValueSource {
+ public:
+  ValueSource(const std::string& bytes, const Header& h, const std::string& name)
+      : ascii_(h.format == Header::Format::ascii),
+        text_(bytes.data() + h.body_offset, bytes.data() + bytes.size(), name, h.body_line),
+        binary_(bytes.data() + h.body_offset, bytes.data() + bytes.size(), h.format == Header::Format::big, name) {}
+  double next(PlyType t, const char* what) {
+    if (!ascii_) {
+      const double v = binary_.read(t, what);
+      if (!std::isfinite(v)) throw_input_error(text_.name(), 0, std::string("non-finite ") + what);
+      return v;
+    }
+    const std::string_view tok = text_.token_any();
+    if (tok.empty()) fail(std::string("truncated file: data ends before ") + what);
+    if (is_integer_type(t)) return static_cast<double>(parse_integer(text_, tok, what));
+    return parse_coordinate(text_, tok, what);
+  }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw_input_error(text_.name(), ascii_ ? text_.line() : 0, message);
+  }
+
+ private:
+  bool ascii_;
+  TextCursor text_;
+  BinaryReader binary_;
+};
+
+}  // namespace
+
+Mesh parse_ply(const std::string& bytes, const std::string& name, ReadReport* report) {
+  const Header h = parse_header(bytes, name);
+  const Layout l = find_layout(h, name);
+  if (h.format != Header::Format::ascii) {
+    // Fixed-size parts alone must fit in the file: refuse absurd counts before allocating.
+    std::size_t minimum = 0;
+    for (const PlyElement& el : h.elements) {
+      std::size_t record = 0;
+      for (const PlyProperty& p : el.properties) record += p.is_list ? type_size(p.count_type) : type_size(p.type);
+      if (record > 0 && el.count > (bytes.size() - h.body_offset) / record + 1)
+        throw_input_error(name, 0, "truncated file: element '" + el.name + "' needs more bytes than the file has");
+      minimum += record * el.count;
+    }
+    if (minimum > bytes.size() - h.body_offset) throw_input_error(name, 0, "truncated file: body shorter than the header says");
+  }
+  const std::size_t nv = h.elements[static_cast<std::size_t>(l.vertex_element)].count;
+  MeshBuilder builder(name);
+  builder.reserve(nv, h.elements[static_cast<std::size_t>(l.face_element)].count * 2);
+  ValueSource src(bytes, h, name);
+  std::vector<Index> polygon;
+  for (std::size_t e = 0; e < h.elements.size(); ++e) {
+    const PlyElement& el = h.elements[e];
+    const bool is_vertex = static_cast<int>(e) == l.vertex_element;
+    const bool is_face = static_cast<int>(e) == l.face_element;
+    for (std::size_t i = 0; i < el.count; ++i) {
+      Vec3 p = Vec3::Zero();
+      for (std::size_t k = 0; k < el.properties.size(); ++k) {
+        const PlyProperty& prop = el.properties[k];
+        const int ki = static_cast<int>(k);
+        if (!prop.is_list) {
+          const double v = src.next(prop.type, is_vertex ? "a vertex coordinate" : "a property value");
+          if (is_vertex) {
+            if (ki == l.x) p[0] = v;
+            if (ki == l.y) p[1] = v;
+            if (ki == l.z) p[2] = v;
+          }
+          continue;
+        }
+        const double count = src.next(prop.count_type, "a list count");
+        const bool indices = is_face && ki == l.indices;
+        if (count < 0 || count > static_cast<double>(bytes.size())) src.fail("bad list count " + std::to_string(count));
+        if (indices && count < 3) src.fail("face with " + std::to_string(static_cast<long long>(count)) + " vertices (at least 3 needed)");
+        if (indices) polygon.clear();
+        for (std::size_t j = 0; j < static_cast<std::size_t>(count); ++j) {
+          const double v = src.next(prop.type, indices ? "a vertex index" : "a list value");
+          if (indices) {
+            if (v < 0 || v >= static_cast<double>(nv))
+              src.fail("face " + std::to_string(i) + ": vertex index " + std::to_string(static_cast<long long>(v)) +
+                       " out of range [0, " + std::to_string(nv) + ")");
+            polygon.push_back(static_cast<Index>(v));
+          }
+        }
+        if (indices) builder.add_polygon(polygon);
+      }
+      if (is_vertex) builder.add_point(p);
+    }
+  }
+  return builder.finish(report);
+}
+
+}  // namespace tpdm::detail

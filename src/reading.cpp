@@ -1,0 +1,131 @@
+// Reading: dispatch by format, and the repairs common to every format.
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fast_float/fast_float.h>
+#include <memory>
+
+#include "reading_detail.hpp"
+
+namespace tpdm {
+namespace detail {
+
+double parse_coordinate(const TextCursor& cursor, std::string_view token, const char* what) {
+  if (token.empty()) cursor.fail(std::string("unexpected end of line: expected ") + what);
+  const char* first = token.data();
+  const char* last = first + token.size();
+  if (*first == '+') ++first;  // fast_float follows from_chars and rejects a leading '+'
+  double value = 0.0;
+  const auto result = fast_float::from_chars(first, last, value);
+  if (result.ec != std::errc() || result.ptr != last)
+    cursor.fail("expected " + std::string(what) + ", found '" + std::string(token.substr(0, 40)) + "'");
+  if (!std::isfinite(value))
+    cursor.fail("non-finite " + std::string(what) + " '" + std::string(token.substr(0, 40)) + "'");
+  return value;
+}
+
+long long parse_integer(const TextCursor& cursor, std::string_view token, const char* what) {
+  if (token.empty()) cursor.fail(std::string("unexpected end of line: expected ") + what);
+  const char* first = token.data();
+  const char* last = first + token.size();
+  const char* slash = std::find(first, last, '/');
+  if (first != last && *first == '+') ++first;
+  long long value = 0;
+  const auto result = std::from_chars(first, slash, value);
+  if (result.ec != std::errc() || result.ptr != slash || first == slash)
+    cursor.fail("expected " + std::string(what) + ", found '" + std::string(token.substr(0, 40)) + "'");
+  return value;
+}
+
+void MeshBuilder::reserve(std::size_t vertices, std::size_t faces) {
+  mesh_.points.reserve(vertices);
+  mesh_.triangles.reserve(faces);
+}
+
+void MeshBuilder::add_polygon(std::span<const Index> polygon) {
+  ++polygons_;
+  for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+    mesh_.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+}
+
+Mesh MeshBuilder::finish(ReadReport* report) {
+  if (mesh_.points.empty()) throw_input_error(name_, 0, "empty mesh: no vertices");
+  if (mesh_.triangles.empty()) throw_input_error(name_, 0, "empty mesh: no faces");
+  // Repeated index, or zero area relative to the longest edge squared.
+  std::size_t dropped = 0;
+  std::size_t kept = 0;
+  for (const Triangle& t : mesh_.triangles) {
+    bool degenerate = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+    if (!degenerate) {
+      const Vec3& a = mesh_.points[t[0]];
+      const Vec3& b = mesh_.points[t[1]];
+      const Vec3& c = mesh_.points[t[2]];
+      const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+      degenerate = !((b - a).cross(c - a).norm() > 1e-12 * longest);
+    }
+    if (degenerate) {
+      ++dropped;
+    } else {
+      mesh_.triangles[kept++] = t;
+    }
+  }
+  mesh_.triangles.resize(kept);
+  if (mesh_.triangles.empty())
+    throw_input_error(name_, 0, "empty mesh: all " + std::to_string(dropped) + " faces are degenerate");
+
+  const auto used = referenced_vertices(mesh_);
+  const std::size_t unreferenced = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+  if (report) {
+    *report = ReadReport{};
+    report->polygons = polygons_;
+    report->degenerate_dropped = dropped;
+    report->unreferenced_vertices = unreferenced;
+    if (dropped > 0)
+      report->warnings.push_back(name_ + ": dropped " + std::to_string(dropped) +
+                                 " degenerate triangles (repeated vertex or zero area)");
+    if (unreferenced > 0)
+      report->warnings.push_back(name_ + ": ignoring " + std::to_string(unreferenced) +
+                                 " vertices that no face uses");
+  }
+  return std::move(mesh_);
+}
+
+}  // namespace detail
+
+MeshFormat format_from_path(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  std::string ext;
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == "off") return MeshFormat::off;
+  if (ext == "obj") return MeshFormat::obj;
+  if (ext == "ply") return MeshFormat::ply;
+  if (ext == "stl") return MeshFormat::stl;
+  throw_input_error(path, 0,
+                    "unknown mesh format '" + ext + "' (expected .off, .obj, .ply or .stl)");
+}
+
+Mesh parse_mesh(const std::string& bytes, MeshFormat format, const std::string& name, ReadReport* report) {
+  switch (format) {
+    case MeshFormat::off: return detail::parse_off(bytes, name, report);
+    case MeshFormat::obj: return detail::parse_obj(bytes, name, report);
+    case MeshFormat::ply: return detail::parse_ply(bytes, name, report);
+    case MeshFormat::stl: return detail::parse_stl(bytes, name, report);
+  }
+  throw Error(ErrorCode::internal, "unknown mesh format");
+}
+
+Mesh read_mesh(const std::string& path, ReadReport* report) {
+  const MeshFormat format = format_from_path(path);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file) throw_input_error(path, 0, "cannot open file (missing or unreadable)");
+  std::string bytes;
+  char buffer[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) bytes.append(buffer, n);
+  if (std::ferror(file.get())) throw_input_error(path, 0, "read error (is it a directory?)");
+  return parse_mesh(bytes, format, path, report);
+}
+
+}  // namespace tpdm
