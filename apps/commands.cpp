@@ -33,6 +33,8 @@ nlohmann::json mesh_json(const std::string& path, const Mesh& m) {
 
 nlohmann::json options_json(const Options& o) {
   return {{"radius_ratio", o.radius_ratio},
+          {"box", o.box == BoxKind::principal ? "principal" : "axis_aligned"},
+          {"compensate_borders", o.compensate_borders},
           {"epsilon_ratio", o.epsilon_ratio},
           {"anisotropy_threshold", o.anisotropy_threshold},
           {"weight_min", o.weight_min},
@@ -111,11 +113,10 @@ int run_compare(const CompareArgs& a, const Common& common) {
 }
 
 int run_curvature(const CurvatureArgs& a, const Common& common) {
-  Options o;
-  o.radius_ratio = a.radius_ratio;
-  validate(o);
+  validate(a.options);
   const Loaded in = load(a.mesh, common);
-  const CurvatureField f = curvature_tensors(in.mesh, a.radius_ratio * bounding_box(in.mesh).diagonal());
+  const CurvatureField f = curvature_tensors(in.mesh, a.options.radius_ratio * box_diagonal(in.mesh, a.options.box),
+                                             CurvatureOptions{a.options.compensate_borders});
   std::string out = "vertex,kmin,kmax,dmin_x,dmin_y,dmin_z,dmax_x,dmax_y,dmax_z\n";
   out.reserve(out.size() + f.size() * 120);
   for (std::size_t v = 0; v < f.size(); ++v) {
@@ -123,7 +124,7 @@ int run_curvature(const CurvatureArgs& a, const Common& common) {
     for (double x : {f.kmin[v], f.kmax[v], f.dmin[v][0], f.dmin[v][1], f.dmin[v][2], f.dmax[v][0], f.dmax[v][1],
                      f.dmax[v][2]}) {
       out += ',';
-      put(out, x);
+        put(out, x);
     }
     out += '\n';
   }

@@ -25,7 +25,7 @@ struct CompareArgs {
 struct CurvatureArgs {
   std::string mesh;
   std::string csv;  // empty: standard output
-  double radius_ratio = 0.005;
+  Options options;  // radius ratio, box and border compensation are used
 };
 
 struct DemoArgs {

@@ -13,9 +13,24 @@ using namespace tpdm;
 
 namespace {
 
-void add_metric_options(CLI::App* cmd, Options& o) {
+void add_common_options(CLI::App* cmd, app::Common& common) {
+  cmd->add_option("--threads", common.threads, "worker threads (0: all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet,-q", common.quiet, "no warnings or progress on stderr");
+}
+
+void add_curvature_options(CLI::App* cmd, Options& o) {
   cmd->add_option("--radius-ratio", o.radius_ratio, "curvature ball radius / reference bbox diagonal (Sec. 3.2)")
       ->capture_default_str();
+  cmd->add_flag_callback(
+      "--axis-aligned-box", [&o] { o.box = BoxKind::axis_aligned; },
+      "take the radius from the axis-aligned box, as the paper (default: principal-axes box, rotation-invariant)");
+  cmd->add_flag("!--no-border-compensation", o.compensate_borders,
+                "plain eq. 1 at borders (default: compensate the strip that has no dihedral angle)");
+}
+
+void add_metric_options(CLI::App* cmd, Options& o) {
+  add_curvature_options(cmd, o);
   cmd->add_option("--epsilon-ratio", o.epsilon_ratio, "eps of eq. 3 and 5 / mean curvature of the reference")
       ->capture_default_str();
   cmd->add_option("--anisotropy-threshold", o.anisotropy_threshold, "rho below which RW_gamma = 1 (eq. 5)")
@@ -43,10 +58,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "tpdm 0.1.0");
   app::Common common;
-  app.add_option("--threads", common.threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
-  app.add_flag("--quiet,-q", common.quiet, "no warnings or progress on stderr");
-  // Options are accepted before or after the sub-command.
-  app.fallthrough();
+  add_common_options(&app, common);
 
   app::CompareArgs cmp;
   auto* c = app.add_subcommand("compare", "TPDM between a reference mesh and a distorted one");
@@ -57,12 +69,14 @@ int main(int argc, char** argv) {
   c->add_option("--map-range", cmp.map_range, "LTPDM values for the ends of the colour ramp (default 0 to max)")
       ->expected(2);
   add_metric_options(c, cmp.options);
+  add_common_options(c, common);
 
   app::CurvatureArgs cur;
   auto* k = app.add_subcommand("curvature", "principal curvatures and directions of every vertex, as CSV");
   k->add_option("MESH", cur.mesh, "mesh (.off .obj .ply .stl)")->required();
   k->add_option("--csv", cur.csv, "output CSV file (default: standard output)");
-  k->add_option("--radius-ratio", cur.radius_ratio, "ball radius / bounding-box diagonal")->capture_default_str();
+  add_curvature_options(k, cur.options);
+  add_common_options(k, common);
 
   app::DemoArgs demo;
   auto* d = app.add_subcommand("demo", "visual masking on the Bimba model (paper Fig. 1)");
@@ -70,6 +84,7 @@ int main(int argc, char** argv) {
   d->add_option("--amplitude", demo.amplitude, "noise amplitude / bounding-box diagonal")->capture_default_str();
   d->add_option("--out-dir", demo.out_dir, "write the distorted meshes and their maps here");
   d->add_flag("--json", demo.json, "print JSON");
+  add_common_options(d, common);
 
   try {
     app.parse(argc, argv);

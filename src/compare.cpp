@@ -92,12 +92,13 @@ Result compare(const Mesh& reference, const Mesh& distorted, const Options& o) {
   const std::vector<std::uint8_t> used = used_mask(ref_adj);
 
   // Eq. 1 on both meshes, with the radius of the reference (Sec. 3.2).
-  res.radius = o.radius_ratio * bounding_box(reference).diagonal();
+  res.radius = o.radius_ratio * box_diagonal(reference, o.box);
+  const CurvatureOptions co{o.compensate_borders};
   t = Clock::now();
-  const CurvatureField ref_field = curvature_tensors(reference, ref_adj, res.radius);
+  const CurvatureField ref_field = curvature_tensors(reference, ref_adj, res.radius, co);
   res.seconds.curvature_reference = since(t);
   t = Clock::now();
-  const CurvatureField dist_field = curvature_tensors(distorted, dist_adj, res.radius);
+  const CurvatureField dist_field = curvature_tensors(distorted, dist_adj, res.radius, co);
   res.seconds.curvature_distorted = since(t);
 
   // eps: a fraction of the average mean curvature of the reference (eq. 3, 5).

@@ -2,6 +2,7 @@
 #include "tpdm/curvature_tensor.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 namespace tpdm {
@@ -54,11 +55,22 @@ double wedge_disk_area(const Vec3& A, const Vec3& B, double R2, const Vec3& n) {
   const double disc = bq * bq - a * c;
   if (disc <= 0) return sector(A, B);  // the line misses the disk
   const double s = std::sqrt(disc);
-  const double t1 = std::clamp((-bq - s) / a, 0.0, 1.0);
-  const double t2 = std::clamp((-bq + s) / a, 0.0, 1.0);
-  const Vec3 P1 = A + t1 * D;
-  const Vec3 P2 = A + t2 * D;
-  return sector(A, P1) + 0.5 * n.dot(P1.cross(P2)) + sector(P2, B);
+  const double t1 = (-bq - s) / a;
+  const double t2 = (-bq + s) / a;
+  if (t1 >= 1 || t2 <= 0) return sector(A, B);  // the chord lies beyond the segment
+  // Sectors only for the pieces outside the disk: an end inside is used as it
+  // is, so that no sector is taken between two nearly equal tiny vectors.
+  Vec3 P1 = A, P2 = B;
+  double area = 0;
+  if (t1 > 0) {
+    P1 = A + t1 * D;
+    area += sector(A, P1);
+  }
+  if (t2 < 1) {
+    P2 = A + t2 * D;
+    area += sector(P2, B);
+  }
+  return area + 0.5 * n.dot(P1.cross(P2));
 }
 
 }  // namespace
@@ -94,7 +106,7 @@ double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, dou
 
 BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const EdgeGeometry& edges,
                                const std::vector<double>& face_area, Index v, double radius,
-                               BallWorkspace& ws) {
+                               BallWorkspace& ws, bool compensate_borders) {
   const Vec3& c = mesh.points[v];
   const double r2 = radius * radius;
   const Index mark = v + 1;
@@ -103,6 +115,7 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
   double t[6] = {0, 0, 0, 0, 0, 0};
   double area = 0;
   ws.queue.clear();
+  ws.border.clear();
   ws.queue.push_back(v);
   ws.stamp[v] = mark;
   for (std::size_t qi = 0; qi < ws.queue.size(); ++qi) {
@@ -124,6 +137,13 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
         len = segment_ball_length(mesh.points[u], mesh.points[w], c, radius);
       }
       const double beta = edges.beta[e];
+      if (compensate_borders && adj.edge_kind[e] == EdgeKind::border) {
+        // Area without dihedral angle along this edge: the half-height strip
+        // of its triangle, 3/4 of the triangle's part in the ball.
+        const Triangle& tri = mesh.triangles[adj.edge_faces[e][0]];
+        const double a = triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], c, radius);
+        ws.border.push_back({edges.direction[e], kBorderStripFraction * a});
+      }
       if (beta == 0) continue;
       const Vec3& d = edges.direction[e];
       const double s = beta * len;
@@ -159,6 +179,16 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
     const double inv = 1.0 / area;
     out.tensor << t[0], t[3], t[4], t[3], t[1], t[5], t[4], t[5], t[2];
     out.tensor *= inv;
+    if (!ws.border.empty()) {
+      // Along a border direction the estimate lacks the fraction c of |B|:
+      // divide that component by (1 - c), c capped at 1/2 (corners, lone triangles).
+      double missing = 0;
+      for (const auto& item : ws.border) missing += item.second * inv;
+      const double c = std::min(missing, kMaxBorderFraction);
+      const double k = c / (missing * (1 - c));
+      const Mat3 t0 = out.tensor;
+      for (const auto& [d, a] : ws.border) out.tensor += (k * a * inv) * d.dot(t0 * d) * d * d.transpose();
+    }
   }
   return out;
 }
@@ -190,7 +220,8 @@ Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
   return p;
 }
 
-CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double radius) {
+CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double radius,
+                                 const CurvatureOptions& options) {
   const std::size_t nv = mesh.points.size();
   const EdgeGeometry edges = edge_geometry(mesh, adj);
   const std::vector<double> face_area = triangle_areas(mesh);
@@ -209,7 +240,8 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
 #pragma omp for schedule(dynamic, 512)
     for (std::size_t v = 0; v < nv; ++v) {
       if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;  // unreferenced
-      const BallTensor b = curvature_tensor_at(mesh, adj, edges, face_area, static_cast<Index>(v), radius, ws);
+      const BallTensor b = curvature_tensor_at(mesh, adj, edges, face_area, static_cast<Index>(v), radius, ws,
+                                               options.compensate_borders);
       const Principal p = principal_curvatures(b.tensor, field.normal[v]);
       field.kmin[v] = p.kmin;
       field.kmax[v] = p.kmax;
@@ -221,8 +253,8 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
   return field;
 }
 
-CurvatureField curvature_tensors(const Mesh& mesh, double radius) {
-  return curvature_tensors(mesh, build_adjacency(mesh), radius);
+CurvatureField curvature_tensors(const Mesh& mesh, double radius, const CurvatureOptions& options) {
+  return curvature_tensors(mesh, build_adjacency(mesh), radius, options);
 }
 
 }  // namespace tpdm

@@ -30,7 +30,7 @@ double uniform01(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) 
 
 std::vector<double> vertex_roughness(const Mesh& mesh, double radius_ratio) {
   const Adjacency adj = build_adjacency(mesh);
-  const CurvatureField field = curvature_tensors(mesh, adj, radius_ratio * bounding_box(mesh).diagonal());
+  const CurvatureField field = curvature_tensors(mesh, adj, radius_ratio * box_diagonal(mesh));
   const Options defaults;
   double hsum = 0;
   std::size_t n = 0;

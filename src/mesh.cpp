@@ -1,5 +1,6 @@
 #include "tpdm/mesh.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <limits>
 
 namespace tpdm {
@@ -18,6 +19,37 @@ BoundingBox bounding_box(const Mesh& mesh) {
   }
   if (!any) box = BoundingBox{};
   return box;
+}
+
+double box_diagonal(const Mesh& mesh, BoxKind kind) {
+  if (kind == BoxKind::axis_aligned) return bounding_box(mesh).diagonal();
+  const auto used = referenced_vertices(mesh);
+  Vec3 mean = Vec3::Zero();
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    if (used[v]) {
+      mean += mesh.points[v];
+      ++n;
+    }
+  if (n == 0) return 0.0;
+  mean /= static_cast<double>(n);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    if (used[v]) {
+      const Vec3 d = mesh.points[v] - mean;
+      cov += d * d.transpose();
+    }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  const Eigen::Matrix3d axes = solver.eigenvectors();
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    if (used[v]) {
+      const Vec3 q = axes.transpose() * (mesh.points[v] - mean);
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+  return (hi - lo).norm();
 }
 
 std::vector<std::uint8_t> referenced_vertices(const Mesh& mesh) {

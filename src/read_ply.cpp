@@ -196,7 +196,7 @@ class ValueSource {
   double next(PlyType t, const char* what) {
     if (!ascii_) {
       const double v = binary_.read(t, what);
-      if (!std::isfinite(v)) throw_input_error(text_.name(), 0, std::string("non-finite ") + what);
+      if (!std::isfinite(v)) throw_input_error(text_.name(), 0, std::string("non-finite value (expected ") + what + ")");
       return v;
     }
     const std::string_view tok = text_.token_any();

@@ -76,7 +76,7 @@ Mesh parse_binary(const std::string& bytes, const std::string& name, ReadReport*
     for (int k = 0; k < 3; ++k) {
       const char* c = p + 12 + 12 * k;
       const Vec3 q(read_le_float(c), read_le_float(c + 4), read_le_float(c + 8));
-      if (!q.allFinite()) throw_input_error(name, 0, "facet " + std::to_string(f) + ": non-finite vertex coordinate");
+      if (!q.allFinite()) throw_input_error(name, 0, "facet " + std::to_string(f) + ": non-finite value (expected a vertex coordinate)");
       tri[k] = welder.add(q);
     }
     builder.add_polygon(tri);

@@ -20,7 +20,7 @@ double parse_coordinate(const TextCursor& cursor, std::string_view token, const 
   if (result.ec != std::errc() || result.ptr != last)
     cursor.fail("expected " + std::string(what) + ", found '" + std::string(token.substr(0, 40)) + "'");
   if (!std::isfinite(value))
-    cursor.fail("non-finite " + std::string(what) + " '" + std::string(token.substr(0, 40)) + "'");
+    cursor.fail("non-finite value '" + std::string(token.substr(0, 40)) + "' (expected " + what + ")");
   return value;
 }
 

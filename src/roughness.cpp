@@ -121,7 +121,7 @@ std::vector<double> roughness_to_weight(std::span<const double> roughness, std::
   if (!(hi > lo)) return w;  // degenerate range
   for (std::size_t i = 0; i < roughness.size(); ++i) {
     const double t = std::clamp((roughness[i] - lo) / (hi - lo), 0.0, 1.0);
-    w[i] = o.weight_max - t * (o.weight_max - o.weight_min);
+    w[i] = std::clamp(o.weight_max - t * (o.weight_max - o.weight_min), o.weight_min, o.weight_max);
   }
   return w;
 }

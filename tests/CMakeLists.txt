@@ -1,1 +1,20 @@
+find_package(GTest REQUIRED)
 
+add_executable(tpdm_tests
+  surfaces.cpp
+  test_reading.cpp
+  test_adjacency.cpp
+  test_curvature.cpp
+  test_matching.cpp
+  test_roughness.cpp
+  test_metric.cpp
+  test_command.cpp
+)
+target_link_libraries(tpdm_tests PRIVATE tpdm GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(tpdm_tests PRIVATE
+  TPDM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TPDM_REPO_DATA="${PROJECT_SOURCE_DIR}/data"
+  TPDM_EXECUTABLE="$<TARGET_FILE:tpdm_cli>")
+add_dependencies(tpdm_tests tpdm_cli)
+include(GoogleTest)
+gtest_discover_tests(tpdm_tests DISCOVERY_TIMEOUT 60)

@@ -12,6 +12,8 @@ namespace tpdm {
 // Every constant of the paper, with the paper's value as default.
 struct Options {
   double radius_ratio = 0.005;        // Sec. 3.2: ball radius / reference bounding-box diagonal
+  BoxKind box = BoxKind::principal;   // which bounding box (project's choice: rotation-invariant)
+  bool compensate_borders = true;     // eq. 1 at borders (project's choice, docs/choices.md)
   double epsilon_ratio = 0.05;        // eq. 3, 5: eps = ratio * mean (kmin+kmax)/2 of the reference
   double anisotropy_threshold = 0.5;  // eq. 5: rho below it -> RW_gamma = 1
   double weight_min = 0.1;            // eq. 4: RW in [weight_min, weight_max]

@@ -9,6 +9,13 @@
 // border, non-manifold and inconsistently oriented edges); |B| is the area of
 // the mesh inside the ball (triangles with a vertex inside, clipped exactly).
 // The ball is gathered by a breadth-first walk from v over the vertices inside.
+//
+// Borders (project's choice, docs/choices.md): a border edge has no dihedral
+// angle, so the strip of surface along it carries no curvature in the
+// direction of the edge. With compensate_borders, the tensor's component
+// along each border edge direction d is divided by (1 - c), c the fraction
+// of |B| in that strip (3/4 of the border triangle's part in B, capped at
+// 1/2). Closed meshes are unaffected.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,6 +53,7 @@ double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, dou
 struct BallWorkspace {
   std::vector<Index> stamp;  // stamp[u] == v + 1 when u is visited from v
   std::vector<Index> queue;
+  std::vector<std::pair<Vec3, double>> border;  // border edges in the ball: direction, missing area
 };
 
 struct BallTensor {
@@ -54,10 +62,17 @@ struct BallTensor {
   std::size_t vertices = 0;    // vertices inside the ball
 };
 
+inline constexpr double kBorderStripFraction = 0.75;  // half-height strip of a triangle
+inline constexpr double kMaxBorderFraction = 0.5;
+
+struct CurvatureOptions {
+  bool compensate_borders = true;
+};
+
 // Eq. 1 at vertex v.
 BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adjacency, const EdgeGeometry& edges,
                                const std::vector<double>& face_area, Index v, double radius,
-                               BallWorkspace& workspace);
+                               BallWorkspace& workspace, bool compensate_borders = true);
 
 // Curvature amplitudes and directions from T. Of the three eigenvectors, the
 // one most aligned with the vertex normal is the normal; of the other two,
@@ -80,7 +95,8 @@ struct CurvatureField {
 };
 
 // Parallel over vertices; the result does not depend on the thread count.
-CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adjacency, double radius);
-CurvatureField curvature_tensors(const Mesh& mesh, double radius);
+CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adjacency, double radius,
+                                 const CurvatureOptions& options = {});
+CurvatureField curvature_tensors(const Mesh& mesh, double radius, const CurvatureOptions& options = {});
 
 }  // namespace tpdm

@@ -32,6 +32,16 @@ struct BoundingBox {
 // vertices are ignored everywhere in tpdm).
 BoundingBox bounding_box(const Mesh& mesh);
 
+enum class BoxKind {
+  principal,     // aligned with the principal axes of the vertices: rotation-invariant
+  axis_aligned,  // aligned with x, y, z, as the paper's CGAL box
+};
+
+// Diagonal of the bounding box of the referenced vertices. The curvature
+// radius is a fraction of it (Sec. 3.2); the principal box makes TPDM
+// invariant to rigid motions (docs/choices.md).
+double box_diagonal(const Mesh& mesh, BoxKind kind = BoxKind::principal);
+
 // referenced[v] != 0 when some triangle uses vertex v.
 std::vector<std::uint8_t> referenced_vertices(const Mesh& mesh);
 

@@ -1,0 +1,29 @@
+// Analytic test surfaces, generated in the tests (no files needed).
+#pragma once
+
+#include "tpdm/mesh.hpp"
+
+namespace tpdm::test {
+
+// Sphere of radius R: icosahedron subdivided `levels` times, projected.
+Mesh icosphere(double R, int levels);
+
+// Sphere of radius R as a latitude-longitude grid (alternate rows offset by
+// half a cell) closed by two pole fans.
+Mesh uv_sphere(double R, int n_lat, int n_lon);
+
+// Open cylinder of radius R along z, from z = 0 to z = height.
+Mesh cylinder(double R, double height, int around, int along);
+
+// Torus: ring radius R, tube radius r; u around the z axis, v around the tube.
+// `phase` shifts both parameters by a fraction of a cell (re-triangulation).
+Mesh torus(double R, double r, int nu, int nv, double phase = 0.0);
+
+// Upper hemisphere z >= 0 of radius R, open at the equator (lat-long grid
+// with a pole fan).
+Mesh hemisphere(double R, int n_lat, int n_lon);
+
+// Closest point on the torus surface, for checks of the directions.
+Vec3 torus_u_direction(const Vec3& p);  // along the ring (around z)
+
+}  // namespace tpdm::test

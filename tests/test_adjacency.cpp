@@ -1,0 +1,44 @@
+// Connectivity: edges, kinds, rings.
+#include <gtest/gtest.h>
+
+#include "surfaces.hpp"
+#include "test_helpers.hpp"
+#include "tpdm/adjacency.hpp"
+
+using namespace tpdm;
+
+TEST(Adjacency, ClosedMeshHasOnlyInteriorEdges) {
+  const Mesh m = test::icosphere(1.0, 2);
+  const Adjacency adj = build_adjacency(m);
+  const EdgeCounts c = count_edges(adj);
+  EXPECT_EQ(c.interior, 3 * m.triangles.size() / 2);
+  EXPECT_EQ(c.border + c.non_manifold + c.inconsistent, 0u);
+  EXPECT_EQ(m.points.size() - adj.edge_count() + m.triangles.size(), 2u);  // Euler characteristic
+  for (Index v = 0; v < m.points.size(); ++v) EXPECT_EQ(adj.neighbours(v).size(), adj.faces(v).size());
+}
+
+TEST(Adjacency, InteriorEdgeFacesAreOrderedByDirection) {
+  const Mesh m = test::tetrahedron();
+  const Adjacency adj = build_adjacency(m);
+  for (std::size_t e = 0; e < adj.edge_count(); ++e) {
+    ASSERT_EQ(adj.edge_kind[e], EdgeKind::interior);
+    const auto [a, b] = adj.edge_vertices[e];
+    const Triangle& t = m.triangles[adj.edge_faces[e][0]];
+    bool forward = false;
+    for (int k = 0; k < 3; ++k) forward |= t[k] == a && t[(k + 1) % 3] == b;
+    EXPECT_TRUE(forward) << "edge " << a << "-" << b;
+  }
+}
+
+TEST(Adjacency, BordersNonManifoldAndInconsistentEdges) {
+  Mesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  // Three triangles on edge 0-1 (non-manifold), one more glued with the wrong orientation to 0-2.
+  m.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}, {2, 0, 5}};
+  const Adjacency adj = build_adjacency(m);
+  const EdgeCounts c = count_edges(adj);
+  EXPECT_EQ(c.non_manifold, 1u);
+  EXPECT_EQ(c.inconsistent, 1u);
+  EXPECT_EQ(c.interior, 0u);
+  EXPECT_EQ(c.border, adj.edge_count() - 2);
+}

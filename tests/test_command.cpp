@@ -1,0 +1,117 @@
+// The `tpdm` command: exit codes, JSON, map, CSV, demo.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "test_helpers.hpp"
+#include "tpdm/distortion.hpp"
+#include "tpdm/io.hpp"
+
+using namespace tpdm;
+
+namespace {
+
+struct Outcome {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+Outcome run(const std::string& args, const test::TempDir& dir) {
+  const std::string err_file = dir.file("stderr.txt");
+  const std::string cmd = std::string(TPDM_EXECUTABLE) + " " + args + " 2>" + err_file;
+  Outcome r{-1, {}, {}};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = test::read_bytes(err_file);
+  return r;
+}
+
+const std::string kBimba = TPDM_REPO_DATA "/bimba.off";
+
+}  // namespace
+
+TEST(Command, UsageErrorsExitWithTwo) {
+  test::TempDir dir;
+  EXPECT_EQ(run("", dir).code, 2);
+  EXPECT_EQ(run("frobnicate", dir).code, 2);
+  EXPECT_EQ(run("compare " + kBimba, dir).code, 2);
+  EXPECT_EQ(run("compare " + kBimba + " " + kBimba + " --radius-ratio abc", dir).code, 2);
+  const Outcome bad = run("compare " + kBimba + " " + kBimba + " --radius-ratio -1", dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("radius ratio"), std::string::npos) << bad.err;
+}
+
+TEST(Command, HelpForEverySubcommand) {
+  test::TempDir dir;
+  for (const char* sub : {"", "compare ", "curvature ", "demo "}) {
+    const Outcome r = run(std::string(sub) + "--help", dir);
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("--threads"), std::string::npos) << sub;
+  }
+}
+
+TEST(Command, BadInputExitsWithThreeAndNamesTheFileAndLine) {
+  test::TempDir dir;
+  const std::string bad = dir.write("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n");
+  const Outcome r = run("compare " + kBimba + " " + bad, dir);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err, "tpdm: error: " + bad + ":6: vertex index 9 out of range [0, 3)\n");
+  EXPECT_EQ(run("compare " + kBimba + " " + dir.file("missing.ply"), dir).code, 3);
+  EXPECT_EQ(run("compare " + kBimba + " " + dir.write("x.stp", "x"), dir).code, 3);
+}
+
+TEST(Command, UnwritableOutputExitsWithFour) {
+  test::TempDir dir;
+  EXPECT_EQ(run("compare " + kBimba + " " + kBimba + " --map " + dir.file("no/such/dir/map.ply"), dir).code, 4);
+}
+
+TEST(Command, JsonHasTheDocumentedFieldsAndMapOpensAsPly) {
+  test::TempDir dir;
+  const Mesh ref = read_mesh(kBimba);
+  NoiseOptions o;
+  o.amplitude = 0.002;
+  write_mesh(add_noise(ref, o), dir.file("noisy.ply"));
+  const std::string map = dir.file("map.ply");
+  const Outcome r = run("--quiet compare --json " + kBimba + " " + dir.file("noisy.ply") + " --map " + map, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"tpdm", "score", "ltpdm_p95", "radius", "seconds"}) EXPECT_TRUE(j[key].is_number()) << key;
+  EXPECT_GT(j["tpdm"].get<double>(), 0.0);
+  EXPECT_EQ(j["reference"]["file"], kBimba);
+  EXPECT_EQ(j["reference"]["vertices"], 8857);
+  EXPECT_EQ(j["distorted"]["faces"], 17710);
+  const std::string header = test::read_bytes(map).substr(0, 400);
+  EXPECT_NE(header.find("property float quality"), std::string::npos);
+  EXPECT_NE(header.find("property uchar red"), std::string::npos);
+  const Mesh back = read_mesh(map);
+  EXPECT_EQ(back.points.size(), ref.points.size());
+  // Same answer on one thread.
+  const Outcome one = run("--threads 1 compare --json " + kBimba + " " + dir.file("noisy.ply"), dir);
+  EXPECT_EQ(nlohmann::json::parse(one.out)["tpdm"], j["tpdm"]);
+}
+
+TEST(Command, CurvatureCsvHasOneRowPerVertex) {
+  test::TempDir dir;
+  const std::string csv = dir.file("k.csv");
+  ASSERT_EQ(run("curvature " + kBimba + " --csv " + csv, dir).code, 0);
+  const std::string text = test::read_bytes(csv);
+  EXPECT_EQ(text.rfind("vertex,kmin,kmax,dmin_x,dmin_y,dmin_z,dmax_x,dmax_y,dmax_z\n", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 8857 + 1);
+}
+
+TEST(Command, DemoShowsMasking) {
+  test::TempDir dir;
+  const Outcome r = run("demo --json", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["smooth"]["tpdm"].get<double>(), j["rough"]["tpdm"].get<double>());
+}

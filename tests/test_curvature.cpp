@@ -1,0 +1,199 @@
+// Eq. 1 against analytic surfaces, and against a direct evaluation by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "surfaces.hpp"
+#include "tpdm/adjacency.hpp"
+#include "tpdm/curvature_tensor.hpp"
+
+using namespace tpdm;
+using tpdm::test::cylinder;
+using tpdm::test::hemisphere;
+using tpdm::test::icosphere;
+using tpdm::test::torus;
+
+namespace {
+
+constexpr double kTolerance = 0.03;
+
+double rel(double value, double expected) { return std::abs(value - expected) / std::abs(expected); }
+
+struct Estimate {
+  Adjacency adj;
+  CurvatureField field;
+};
+
+Estimate estimate(const Mesh& m, double radius) {
+  Estimate e{build_adjacency(m), {}};
+  EXPECT_EQ(count_edges(e.adj).inconsistent, 0u) << "test surface badly oriented";
+  e.field = curvature_tensors(m, e.adj, radius);
+  return e;
+}
+
+}  // namespace
+
+TEST(Curvature, SphereBothCurvaturesAreOneOverR) {
+  const double R = 2.0;
+  const Mesh m = test::uv_sphere(R, 120, 240);
+  const Estimate e = estimate(m, 0.12 * R);
+  int checked = 0;
+  for (Index v = 0; v < m.points.size(); v += 97) {
+    if (std::abs(m.points[v][2]) > 0.8 * R) continue;  // away from the pole fans
+    EXPECT_LT(rel(e.field.kmin[v], 1 / R), kTolerance) << "vertex " << v;
+    EXPECT_LT(rel(e.field.kmax[v], 1 / R), kTolerance) << "vertex " << v;
+    EXPECT_GE(e.field.ball_size[v], 24u);
+    EXPECT_LE(e.field.ball_size[v], 120u);
+    ++checked;
+  }
+  EXPECT_GT(checked, 150);
+}
+
+TEST(Curvature, IrregularIcosphereNeedsALargerBall) {
+  // The icosphere's triangles vary in shape near the 12 valence-5 vertices;
+  // with about a hundred vertices per ball every vertex is within 3%.
+  const double R = 2.0;
+  const Mesh m = icosphere(R, 6);
+  const Estimate e = estimate(m, 0.2 * R);
+  for (Index v = 0; v < m.points.size(); v += 101) {
+    EXPECT_LT(rel(e.field.kmin[v], 1 / R), kTolerance) << "vertex " << v;
+    EXPECT_LT(rel(e.field.kmax[v], 1 / R), kTolerance) << "vertex " << v;
+  }
+}
+
+TEST(Curvature, CylinderGivesOneOverRAndZeroWithMinimumAlongTheAxis) {
+  const double R = 1.0;
+  const Mesh m = cylinder(R, 4.0, 120, 160);
+  const Estimate e = estimate(m, 0.3);
+  int checked = 0;
+  for (Index v = 0; v < m.points.size(); v += 37) {
+    const double z = m.points[v][2];
+    if (z < 0.5 || z > 3.5) continue;  // away from the open ends
+    EXPECT_LT(rel(e.field.kmax[v], 1 / R), kTolerance) << "vertex " << v;
+    EXPECT_LT(e.field.kmin[v], kTolerance / R) << "vertex " << v;
+    EXPECT_GT(std::abs(e.field.dmin[v][2]), 0.999) << "minimum direction must follow the axis";
+    EXPECT_LT(std::abs(e.field.dmax[v][2]), 0.05);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(Curvature, TorusValuesAndDirectionsAlongARing) {
+  // Outer equator (v = 0): curvature 1/r across the tube, cos v / (R + r cos v) = 1/(R + r) along the ring.
+  // Inner equator (v = pi): 1/r and |cos v| / (R - r) = 1/(R - r).
+  const double R = 3.0, r = 1.0;
+  const int nu = 360, nv = 120;
+  const Mesh m = torus(R, r, nu, nv);
+  const Estimate e = estimate(m, 0.25);
+  for (int ring : {0, nv / 2}) {
+    const double along = ring == 0 ? 1 / (R + r) : 1 / (R - r);
+    for (int i = 0; i < nu; i += 9) {
+      const Index v = static_cast<Index>(ring * nu + i);
+      EXPECT_LT(rel(e.field.kmax[v], 1 / r), kTolerance) << "ring " << ring << " vertex " << v;
+      EXPECT_LT(rel(e.field.kmin[v], along), kTolerance) << "ring " << ring << " vertex " << v;
+      // Maximum curvature across the tube, minimum along the ring.
+      const Vec3 u_dir = test::torus_u_direction(m.points[v]);
+      EXPECT_GT(std::abs(e.field.dmin[v].dot(u_dir)), 0.995) << "vertex " << v;
+      EXPECT_LT(std::abs(e.field.dmax[v].dot(u_dir)), 0.1) << "vertex " << v;
+    }
+  }
+}
+
+TEST(Curvature, OpenHemisphereAtItsBorder) {
+  const double R = 1.0;
+  const int n_lat = 90, n_lon = 360;
+  const Mesh m = hemisphere(R, n_lat, n_lon);
+  const Estimate e = estimate(m, 0.08);  // 37 vertices per ball inside, ~20 at the border
+  const Index first_border = static_cast<Index>(1 + (n_lat - 1) * n_lon);
+  for (Index v = first_border; v < m.points.size(); v += 11) {
+    EXPECT_LT(rel(e.field.kmin[v], 1 / R), kTolerance) << "border vertex " << v;
+    EXPECT_LT(rel(e.field.kmax[v], 1 / R), kTolerance) << "border vertex " << v;
+  }
+  // Without the border compensation, the curvature across the border is low
+  // by the strip that carries no dihedral angle.
+  const CurvatureField plain = curvature_tensors(m, e.adj, 0.08, CurvatureOptions{false});
+  EXPECT_GT(rel(plain.kmin[first_border], 1 / R), 0.05);
+}
+
+TEST(Curvature, BallInsideTheOneRingMatchesEquationOneByHand) {
+  // A vertex with a one-ring of six, the ball smaller than every incident edge:
+  // only the clipped halves of the six edges count, and |B| is the sum of the
+  // six sectors of the disk (the angles at the centre), r^2/2 * sum(angles).
+  Mesh m;
+  m.points.push_back({0, 0, 0.3});
+  const int n = 6;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * std::numbers::pi * k / n + 0.1 * std::sin(3.0 * k);
+    const double rad = 1.0 + 0.2 * k;
+    m.points.push_back({rad * std::cos(a), rad * std::sin(a), 0.05 * k});
+  }
+  for (int k = 0; k < n; ++k)
+    m.triangles.push_back({0, static_cast<Index>(1 + k), static_cast<Index>(1 + (k + 1) % n)});
+  const Adjacency adj = build_adjacency(m);
+  const EdgeGeometry edges = edge_geometry(m, adj);
+  const double r = 0.4;
+  BallWorkspace ws;
+  ws.stamp.assign(m.points.size(), 0);
+  const BallTensor b = curvature_tensor_at(m, adj, edges, triangle_areas(m), 0, r, ws);
+
+  Mat3 expected = Mat3::Zero();
+  double area = 0;
+  const Vec3 c = m.points[0];
+  for (int k = 0; k < n; ++k) {
+    const Vec3 p = m.points[1 + k], prev = m.points[1 + (k + n - 1) % n], next = m.points[1 + (k + 1) % n];
+    const Vec3 e = (p - c).normalized();
+    // Triangles (c, prev, p) and (c, p, next): the edge c->p runs forward in (c, p, next).
+    const Vec3 n1 = (p - c).cross(next - c);
+    const Vec3 n2 = (c - p).cross(prev - p);
+    const double beta = std::atan2(e.dot(n1.cross(n2)), n1.dot(n2));
+    expected += beta * r * e * e.transpose();
+    area += 0.5 * r * r * std::acos((p - c).normalized().dot((next - c).normalized()));
+  }
+  expected /= area;
+  EXPECT_EQ(b.vertices, 1u);
+  EXPECT_NEAR(b.area, area, 1e-14);
+  EXPECT_LT((b.tensor - expected).norm(), 1e-12 * expected.norm());
+}
+
+TEST(Curvature, ConvexRoofHasPositiveDihedralAngle) {
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c1(0.5, 1, -0.2), c2(0.5, -1, -0.2);
+  EXPECT_GT(dihedral_angle(a, b, c1, c2), 0);
+  EXPECT_LT(dihedral_angle(a, b, Vec3(0.5, 1, 0.2), Vec3(0.5, -1, 0.2)), 0);
+  EXPECT_NEAR(dihedral_angle(a, b, Vec3(0.5, 1, 0), Vec3(0.5, -1, 0)), 0, 1e-15);
+}
+
+TEST(Curvature, TriangleBallAreaIsExact) {
+  const Vec3 a(0, 0, 0), b(2, 0, 0), c(0, 2, 0);
+  // Ball inside the triangle's corner: a quarter disk.
+  EXPECT_NEAR(triangle_ball_area(a, b, c, a, 0.5), std::numbers::pi * 0.25 / 4, 1e-14);
+  // Ball holding the whole triangle.
+  EXPECT_NEAR(triangle_ball_area(a, b, c, Vec3(0.5, 0.5, 0), 10), 2.0, 1e-14);
+  // Ball cut by the plane: disk of radius sqrt(1 - 0.36) = 0.8 around an interior point.
+  const double inner = triangle_ball_area(a, b, c, Vec3(0.7, 0.7, 0.3), 0.5);
+  EXPECT_NEAR(inner, std::numbers::pi * 0.16, 1e-13);  // disk radius 0.4 fully inside
+  // Ball far from the plane.
+  EXPECT_EQ(triangle_ball_area(a, b, c, Vec3(0.5, 0.5, 2), 1), 0.0);
+  // Centre on an edge midpoint: half disk.
+  EXPECT_NEAR(triangle_ball_area(a, b, c, Vec3(1, 0, 0), 0.3), std::numbers::pi * 0.09 / 2, 1e-13);
+}
+
+TEST(Curvature, SegmentClippedToTheBall) {
+  EXPECT_NEAR(segment_ball_length(Vec3(0, 0, 0), Vec3(3, 0, 0), Vec3(0, 0, 0), 1), 1.0, 1e-15);
+  EXPECT_NEAR(segment_ball_length(Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(0, 0, 0), 1), 0.5, 1e-15);
+  EXPECT_NEAR(segment_ball_length(Vec3(0.5, 0, 0), Vec3(0.5, 5, 0), Vec3(0, 0, 0), 1), std::sqrt(0.75), 1e-15);
+}
+
+TEST(Curvature, NormalIsTheEigenvectorAlignedWithTheVertexNormal) {
+  // Cylinder-like tensor: eigenvalues 1 (axis), ~0 (normal), ~0 (around); the
+  // normal must not be taken as "the smallest |eigenvalue|".
+  Mat3 t = Mat3::Zero();
+  t(2, 2) = 1.0;    // axis z: large eigenvalue -> minimum curvature direction
+  t(0, 0) = 1e-9;   // normal x
+  t(1, 1) = -2e-9;  // around y
+  const Principal p = principal_curvatures(t, Vec3::UnitX());
+  EXPECT_NEAR(std::abs(p.dmin[2]), 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(p.dmax[1]), 1.0, 1e-12);
+  EXPECT_NEAR(p.kmax, 1.0, 1e-12);
+  EXPECT_NEAR(p.kmin, 2e-9, 1e-15);
+}

@@ -1,0 +1,77 @@
+// Closest-point projection against brute force.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "surfaces.hpp"
+#include "tpdm/matching.hpp"
+
+using namespace tpdm;
+
+TEST(Matching, ClosestPointOnTriangleRegions) {
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  std::array<double, 3> w;
+  EXPECT_DOUBLE_EQ(closest_point_on_triangle(Vec3(0.2, 0.2, 1), a, b, c, w), 1.0);
+  EXPECT_NEAR(w[0], 0.6, 1e-15);
+  EXPECT_NEAR(w[1], 0.2, 1e-15);
+  EXPECT_DOUBLE_EQ(closest_point_on_triangle(Vec3(-1, -1, 0), a, b, c, w), 2.0);
+  EXPECT_EQ(w, (std::array<double, 3>{1, 0, 0}));
+  EXPECT_DOUBLE_EQ(closest_point_on_triangle(Vec3(0.5, -2, 0), a, b, c, w), 4.0);
+  EXPECT_EQ(w, (std::array<double, 3>{0.5, 0.5, 0}));
+  EXPECT_DOUBLE_EQ(closest_point_on_triangle(Vec3(1, 1, 0), a, b, c, w), 0.5);
+  EXPECT_NEAR(w[1], 0.5, 1e-15);
+  EXPECT_NEAR(w[2], 0.5, 1e-15);
+  EXPECT_EQ(closest_point_on_triangle(b, a, b, c, w), 0.0);
+  EXPECT_EQ(w, (std::array<double, 3>{0, 1, 0}));
+}
+
+TEST(Matching, AgreesWithBruteForce) {
+  const Mesh m = test::torus(2.0, 0.7, 40, 20);
+  const SurfaceIndex index(m);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-3.5, 3.5);
+  for (int q = 0; q < 2000; ++q) {
+    const Vec3 p(u(rng), u(rng), 0.4 * u(rng));
+    double best = std::numeric_limits<double>::infinity();
+    Index best_face = 0;
+    for (Index f = 0; f < m.triangles.size(); ++f) {
+      std::array<double, 3> w;
+      const auto& t = m.triangles[f];
+      const double d2 = closest_point_on_triangle(p, m.points[t[0]], m.points[t[1]], m.points[t[2]], w);
+      if (d2 < best) {
+        best = d2;
+        best_face = f;
+      }
+    }
+    const SurfacePoint sp = index.closest(p);
+    EXPECT_EQ(sp.distance, std::sqrt(best)) << "query " << q;
+    EXPECT_EQ(sp.face, best_face) << "query " << q;  // ties go to the smaller index, like the loop
+    const auto& t = m.triangles[sp.face];
+    const Vec3 x = sp.bary[0] * m.points[t[0]] + sp.bary[1] * m.points[t[1]] + sp.bary[2] * m.points[t[2]];
+    EXPECT_NEAR((x - p).norm(), sp.distance, 1e-12);
+  }
+}
+
+TEST(Matching, VerticesProjectOntoThemselvesExactly) {
+  const Mesh m = test::icosphere(1.0, 3);
+  const SurfaceIndex index(m);
+  const auto matches = project_points(index, m.points);
+  for (Index v = 0; v < m.points.size(); ++v) {
+    ASSERT_EQ(matches[v].distance, 0.0);
+    const auto& t = m.triangles[matches[v].face];
+    int hits = 0;
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == v) {
+        EXPECT_EQ(matches[v].bary[k], 1.0);
+        ++hits;
+      }
+    EXPECT_EQ(hits, 1);
+  }
+}
+
+TEST(Matching, MaximumDistanceLimitsTheSearch) {
+  const Mesh m = test::icosphere(1.0, 2);
+  const SurfaceIndex index(m);
+  EXPECT_TRUE(std::isinf(index.closest(Vec3(0, 0, 3), 1.0).distance));
+  EXPECT_NEAR(index.closest(Vec3(0, 0, 3), 2.5).distance, 2.0, 1e-12);
+}

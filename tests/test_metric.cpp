@@ -1,0 +1,210 @@
+// The metric end to end: properties that any faithful TPDM must have.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "surfaces.hpp"
+#include "tpdm/compare.hpp"
+#include "tpdm/distortion.hpp"
+#include "tpdm/error.hpp"
+#include "tpdm/io.hpp"
+#include "tpdm/parallel.hpp"
+#include "tpdm/psychometric.hpp"
+#include "tpdm/tensor_distance.hpp"
+
+using namespace tpdm;
+
+namespace {
+
+const Mesh& bimba() {
+  static const Mesh m = read_mesh(TPDM_REPO_DATA "/bimba.off");
+  return m;
+}
+
+Mesh noisy(const Mesh& m, double amplitude, Region region = Region::all, std::uint64_t seed = 3) {
+  NoiseOptions o;
+  o.amplitude = amplitude;
+  o.region = region;
+  o.seed = seed;
+  return add_noise(m, o);
+}
+
+Mesh transformed(const Mesh& m, const Eigen::Affine3d& t) {
+  Mesh out = m;
+  for (Vec3& p : out.points) p = t * p;
+  return out;
+}
+
+// New vertex order and face order (and rotated corners), same surface.
+Mesh permuted(const Mesh& m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<Index> perm(m.points.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), rng);  // old -> new
+  Mesh out;
+  out.points.resize(m.points.size());
+  for (std::size_t v = 0; v < m.points.size(); ++v) out.points[perm[v]] = m.points[v];
+  for (const Triangle& t : m.triangles) {
+    const int r = static_cast<int>(rng() % 3);
+    out.triangles.push_back({perm[t[r]], perm[t[(r + 1) % 3]], perm[t[(r + 2) % 3]]});
+  }
+  std::shuffle(out.triangles.begin(), out.triangles.end(), rng);
+  return out;
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+}  // namespace
+
+TEST(Metric, TensorDistanceOfEquationThree) {
+  Principal r{1.0, 2.0, Vec3::UnitX(), Vec3::UnitY()};
+  EXPECT_EQ(local_tensor_distance(r, r, 0.1), 0.0);
+  // Directions kept, amplitudes changed: the product with theta = 0 vanishes.
+  Principal d{1.5, 3.0, Vec3::UnitX(), Vec3::UnitY()};
+  EXPECT_EQ(local_tensor_distance(r, d, 0.1), 0.0);
+  // Swapped directions: gamma_min pairs with gamma'_max (angle 0), so the
+  // correspondence is by angle and the distance stays 0 for swapped amplitudes too.
+  Principal s{2.0, 1.0, Vec3::UnitY(), Vec3::UnitX()};
+  EXPECT_EQ(local_tensor_distance(r, s, 0.1), 0.0);
+  // Rotated by 30 degrees in the tangent plane, amplitudes doubled.
+  const double a = std::numbers::pi / 6;
+  Principal t{2.0, 4.0, Vec3(std::cos(a), std::sin(a), 0), Vec3(-std::sin(a), std::cos(a), 0)};
+  const double expected = (a / (std::numbers::pi / 2)) * (1.0 / (3.0 + 0.1)) + (a / (std::numbers::pi / 2)) * (2.0 / (6.0 + 0.1));
+  EXPECT_NEAR(local_tensor_distance(r, t, 0.1), expected, 1e-15);
+  EXPECT_NEAR(line_angle(Vec3::UnitX(), -Vec3::UnitX()), 0.0, 1e-15);
+  EXPECT_NEAR(line_angle(Vec3::UnitX(), Vec3(1, 1, 0)), std::numbers::pi / 4, 1e-15);
+}
+
+TEST(Metric, MeshAgainstItselfIsExactlyZero) {
+  const Result r = compare(bimba(), bimba());
+  EXPECT_EQ(r.tpdm, 0.0);
+  EXPECT_EQ(r.ltpdm_max, 0.0);
+  EXPECT_NEAR(r.score, normal_cdf(-1.14), 1e-15);
+  const Mesh teapot = read_mesh(TPDM_TEST_DATA "/teapot.off");  // 3 components, open borders
+  EXPECT_EQ(compare(teapot, teapot).tpdm, 0.0);
+}
+
+TEST(Metric, InvariantToRigidMotionAndUniformScaling) {
+  const Mesh& ref = bimba();
+  const Mesh dist = noisy(ref, 0.002);
+  const double base = compare(ref, dist).tpdm;
+  ASSERT_GT(base, 0.0);
+  Eigen::Affine3d t = Eigen::Affine3d::Identity();
+  t.translate(Vec3(10.0, -3.0, 7.5));
+  t.rotate(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+  EXPECT_LT(rel(compare(transformed(ref, t), transformed(dist, t)).tpdm, base), 1e-9);
+  Eigen::Affine3d s = Eigen::Affine3d::Identity();
+  s.scale(37.0);
+  EXPECT_LT(rel(compare(transformed(ref, s), transformed(dist, s)).tpdm, base), 1e-9);
+  Eigen::Affine3d small = Eigen::Affine3d::Identity();
+  small.scale(1e-3);
+  EXPECT_LT(rel(compare(transformed(ref, small), transformed(dist, small)).tpdm, base), 1e-9);
+}
+
+TEST(Metric, InvariantToPermutationOfVerticesAndFaces) {
+  const Mesh& ref = bimba();
+  const Mesh dist = noisy(ref, 0.002);
+  const double base = compare(ref, dist).tpdm;
+  EXPECT_LT(rel(compare(permuted(ref, 1), permuted(dist, 2)).tpdm, base), 1e-9);
+}
+
+TEST(Metric, GrowsWithTheNoiseAmplitude) {
+  const Mesh& ref = bimba();
+  double previous = 0;
+  for (double a : {0.0005, 0.001, 0.002, 0.004, 0.008}) {
+    const double v = compare(ref, noisy(ref, a)).tpdm;
+    EXPECT_GT(v, previous) << "amplitude " << a;
+    previous = v;
+  }
+}
+
+TEST(Metric, NoiseInSmoothRegionsIsMoreVisibleThanInRoughRegions) {
+  // Fig. 1 of the paper: the same noise is masked by rough regions.
+  const Mesh& ref = bimba();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const double smooth = compare(ref, noisy(ref, 0.0025, Region::smooth, seed)).tpdm;
+    const double rough = compare(ref, noisy(ref, 0.0025, Region::rough, seed)).tpdm;
+    EXPECT_GT(smooth, 1.1 * rough) << "seed " << seed;
+  }
+}
+
+TEST(Metric, RetriangulatedCopyScoresFarBelowNoise) {
+  // A different sampling of the same torus against noise of a few percent of
+  // an edge length on the original connectivity.
+  const Mesh ref = test::torus(3.0, 1.0, 240, 80);
+  const Mesh retriangulated = test::torus(3.0, 1.0, 310, 104, 0.37);
+  NoiseOptions o;
+  o.amplitude = 0.0005;
+  const Mesh rough = add_noise(ref, o);
+  Options opt;
+  opt.radius_ratio = 0.02;  // a ball of a few dozen vertices, as the curvature tests use
+  const double remeshed = compare(ref, retriangulated, opt).tpdm;
+  const double noise = compare(ref, rough, opt).tpdm;
+  EXPECT_LT(remeshed, 0.25 * noise) << remeshed << " vs " << noise;
+}
+
+TEST(Metric, ResultDoesNotDependOnTheThreadCount) {
+  const Mesh& ref = bimba();
+  const Mesh dist = noisy(ref, 0.003);
+  set_thread_count(1);
+  const Result one = compare(ref, dist);
+  set_thread_count(2);
+  const Result two = compare(ref, dist);
+  set_thread_count(0);
+  EXPECT_EQ(one.tpdm, two.tpdm);
+  EXPECT_EQ(one.ltpdm, two.ltpdm);
+}
+
+TEST(Metric, TouchingComponentIsRepairedByTheSelfComparison) {
+  // A small sphere glued on Bimba so that one of its vertices sits exactly on
+  // a Bimba vertex; its triangles come first, so that ties go to it.
+  const Mesh& b = bimba();
+  Mesh ball = test::icosphere(0.01 * bounding_box(b).diagonal(), 2);
+  const Index touch = 1234;
+  const Vec3 shift = b.points[touch] - ball.points[0];
+  for (Vec3& p : ball.points) p += shift;
+  Mesh both = ball;
+  const Index offset = static_cast<Index>(ball.points.size());
+  both.points.insert(both.points.end(), b.points.begin(), b.points.end());
+  for (const Triangle& t : b.triangles) both.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+
+  Options no_fix;
+  no_fix.fix_components = false;
+  const Result raw = compare(both, both, no_fix);
+  EXPECT_GT(raw.ltpdm[offset + touch], 0.0);
+  const Result fixed = compare(both, both);
+  EXPECT_EQ(fixed.misprojected, 1u);
+  EXPECT_EQ(fixed.tpdm, 0.0);
+}
+
+TEST(Metric, ScoreIsTheLowerTailOfEquationSeven) {
+  EXPECT_NEAR(psychometric_score(0.0), 0.12714, 1e-5);
+  EXPECT_NEAR(psychometric_score(1.14 / 11.47), 0.5, 1e-12);
+  EXPECT_GT(psychometric_score(0.3), psychometric_score(0.2));
+}
+
+TEST(Metric, WarnsWhenTheMeshesAreNotAligned) {
+  const Mesh& ref = bimba();
+  Eigen::Affine3d t = Eigen::Affine3d::Identity();
+  t.translate(Vec3(1000, 0, 0));
+  EXPECT_FALSE(compare(ref, transformed(ref, t)).warnings.empty());
+  EXPECT_TRUE(compare(ref, noisy(ref, 0.001)).warnings.empty());
+  Eigen::Affine3d s = Eigen::Affine3d::Identity();
+  s.scale(5);
+  EXPECT_FALSE(alignment_warning(ref, transformed(ref, s)).empty());
+}
+
+TEST(Metric, RejectsInvalidOptions) {
+  Options o;
+  o.radius_ratio = 0;
+  EXPECT_THROW(compare(bimba(), bimba(), o), Error);
+  o = Options{};
+  o.low_percentile = 99;
+  EXPECT_THROW(validate(o), Error);
+  o = Options{};
+  o.weight_min = 2;
+  EXPECT_THROW(validate(o), Error);
+}

@@ -1,0 +1,271 @@
+// Mesh input and output: every format, and every kind of bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "test_helpers.hpp"
+#include "tpdm/compare.hpp"
+#include "tpdm/error.hpp"
+#include "tpdm/io.hpp"
+
+using namespace tpdm;
+using tpdm::test::TempDir;
+
+namespace {
+
+void expect_same(const Mesh& a, const Mesh& b) {
+  ASSERT_EQ(a.points.size(), b.points.size());
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) EXPECT_EQ(a.points[i], b.points[i]) << "vertex " << i;
+  for (std::size_t i = 0; i < a.triangles.size(); ++i) EXPECT_EQ(a.triangles[i], b.triangles[i]) << "face " << i;
+}
+
+// The message and the code of the error that reading `bytes` as `name` raises.
+std::pair<ErrorCode, std::string> read_error(const TempDir& dir, const std::string& name, const std::string& bytes) {
+  const std::string path = dir.write(name, bytes);
+  try {
+    read_mesh(path);
+  } catch (const Error& e) {
+    return {e.code(), e.what()};
+  }
+  return {ErrorCode::internal, "no error"};
+}
+
+void expect_input_error(const TempDir& dir, const std::string& name, const std::string& bytes,
+                        const std::string& where, const std::string& what) {
+  const auto [code, message] = read_error(dir, name, bytes);
+  EXPECT_EQ(code, ErrorCode::bad_input) << message;
+  EXPECT_NE(message.find(dir.file(name) + where), std::string::npos) << message;
+  EXPECT_NE(message.find(what), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+}
+
+std::string ply_big_endian_triangle() {
+  std::string s = "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "property float z\nproperty uchar alpha\nelement face 1\nproperty list uchar int vertex_indices\n"
+                  "end_header\n";
+  auto put_be = [&](const void* p, std::size_t n) {
+    const auto* b = static_cast<const char*>(p);
+    for (std::size_t i = 0; i < n; ++i) s += b[n - 1 - i];
+  };
+  const float coords[3][3] = {{0, 0, 0}, {1.5f, 0, 0}, {0, 2.25f, -1}};
+  for (const auto& v : coords) {
+    for (float c : v) put_be(&c, 4);
+    s += '\x7f';
+  }
+  s += '\x03';
+  for (std::int32_t i : {0, 1, 2}) put_be(&i, 4);
+  return s;
+}
+
+}  // namespace
+
+TEST(Reading, RoundTripEveryFormat) {
+  TempDir dir;
+  Mesh m = test::tetrahedron();
+  m.points[3] = {0.1, 0.2, 0.7};  // not exact in float: text and double PLY must keep it
+  for (const std::string name : {"t.off", "t.obj", "t.ply"}) {
+    for (bool binary : {true, false}) {
+      write_mesh(m, dir.file(name), WriteOptions{binary});
+      expect_same(read_mesh(dir.file(name)), m);
+    }
+  }
+  // STL stores floats and no indices: corners are welded back to 4 vertices.
+  const Mesh f = test::tetrahedron();
+  for (bool binary : {true, false}) {
+    write_mesh(f, dir.file("t.stl"), WriteOptions{binary});
+    const Mesh back = read_mesh(dir.file("t.stl"));
+    EXPECT_EQ(back.points.size(), 4u);
+    EXPECT_EQ(back.triangles.size(), 4u);
+    for (std::size_t t = 0; t < 4; ++t)
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(back.points[back.triangles[t][k]], f.points[f.triangles[t][k]]);
+  }
+}
+
+TEST(Reading, ExtensionIsCaseInsensitive) {
+  TempDir dir;
+  write_mesh(test::tetrahedron(), dir.file("T.OFF"));
+  EXPECT_EQ(read_mesh(dir.file("T.OFF")).triangles.size(), 4u);
+}
+
+TEST(Reading, PlyBigEndianWithExtraProperty) {
+  TempDir dir;
+  const Mesh m = read_mesh(dir.write("be.ply", ply_big_endian_triangle()));
+  ASSERT_EQ(m.points.size(), 3u);
+  EXPECT_EQ(m.points[1], Vec3(1.5, 0, 0));
+  EXPECT_EQ(m.points[2], Vec3(0, 2.25, -1));
+  ASSERT_EQ(m.triangles.size(), 1u);
+}
+
+TEST(Reading, PlyAsciiWithOtherElementsAndComments) {
+  TempDir dir;
+  const std::string s =
+      "ply\nformat ascii 1.0\ncomment made by hand\nelement vertex 4\nproperty double x\nproperty double y\n"
+      "property double z\nproperty float nx\nelement material 1\nproperty list uchar float rgb\nelement face 1\n"
+      "property list uchar uint vertex_index\nend_header\n0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n3 0.5 0.5 0.5\n"
+      "4 0 1 2 3\n";
+  const Mesh m = read_mesh(dir.write("a.ply", s));
+  ASSERT_EQ(m.triangles.size(), 2u);  // quad fan-triangulated
+  EXPECT_EQ(m.triangles[0], (Triangle{0, 1, 2}));
+  EXPECT_EQ(m.triangles[1], (Triangle{0, 2, 3}));
+}
+
+TEST(Reading, ObjReferencesQuadsAndNegativeIndices) {
+  TempDir dir;
+  const std::string s =
+      "# comment\nmtllib x.mtl\nv 0 0 0\nv 1 0 0 1.0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
+      "g patch\nusemtl m\nf 1/1/1 2/1/1 3//1 4\nf -4 -2 -1\nl 1 2\n";
+  const Mesh m = read_mesh(dir.write("q.obj", s));
+  ASSERT_EQ(m.points.size(), 4u);
+  ASSERT_EQ(m.triangles.size(), 3u);
+  EXPECT_EQ(m.triangles[1], (Triangle{0, 2, 3}));
+  EXPECT_EQ(m.triangles[2], (Triangle{0, 2, 3}));
+}
+
+TEST(Reading, OffWithCommentsCountsOnTheHeaderLineAndPolygons) {
+  TempDir dir;
+  const Mesh m = read_mesh(dir.write("p.off", "OFF 5 1 0\n# vertices\n0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 1 0\n5 0 1 2 3 4 255 0 0\n"));
+  EXPECT_EQ(m.triangles.size(), 3u);
+  EXPECT_EQ(m.triangles[2], (Triangle{0, 3, 4}));
+}
+
+TEST(Reading, DegenerateFacesAreDroppedAndUnreferencedVerticesCounted) {
+  TempDir dir;
+  const std::string s = "OFF\n6 4 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n9 9 9\n0 0 1\n"
+                        "3 0 1 2\n3 0 0 2\n3 0 1 3\n3 0 1 5\n";  // repeated index; collinear
+  ReadReport report;
+  const Mesh m = read_mesh(dir.write("d.off", s), &report);
+  EXPECT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(report.degenerate_dropped, 2u);
+  EXPECT_EQ(report.unreferenced_vertices, 2u);  // vertex 4, and vertex 3 (only in the collinear face)
+  ASSERT_EQ(report.warnings.size(), 2u);
+  EXPECT_NE(report.warnings[0].find("dropped 2 degenerate"), std::string::npos);
+}
+
+TEST(ReadingErrors, MissingFileAndUnknownFormat) {
+  TempDir dir;
+  try {
+    read_mesh(dir.file("none.off"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::bad_input);
+    EXPECT_NE(std::string(e.what()).find("none.off: cannot open"), std::string::npos) << e.what();
+  }
+  expect_input_error(dir, "mesh.xyz", "0 0 0\n", ": unknown mesh format 'xyz'", "expected .off");
+  expect_input_error(dir, "noext", "OFF\n", ": unknown mesh format", "");
+}
+
+TEST(ReadingErrors, TruncatedFiles) {
+  TempDir dir;
+  expect_input_error(dir, "t.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n", ":5: truncated file", "expected 4 vertices, found 2");
+  expect_input_error(dir, "f.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", ":7: truncated file", "expected 2 faces");
+  std::string be = ply_big_endian_triangle();
+  expect_input_error(dir, "t.ply", be.substr(0, be.size() - 3), ": truncated file", "");
+  expect_input_error(dir, "h.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", ": truncated PLY header", "");
+  expect_input_error(dir, "a.ply",
+                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n",
+                     ":12: truncated file", "");
+  write_mesh(test::tetrahedron(), dir.file("ok.stl"));
+  const std::string stl = test::read_bytes(dir.file("ok.stl"));
+  expect_input_error(dir, "t.stl", stl.substr(0, stl.size() - 10), ": truncated file", "announces 4 facets");
+  expect_input_error(dir, "s.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", ":5: truncated file", "");
+}
+
+TEST(ReadingErrors, NonNumericTokensAndNonFiniteCoordinates) {
+  TempDir dir;
+  expect_input_error(dir, "n.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n", ":4: expected a vertex coordinate",
+                     "'zero'");
+  expect_input_error(dir, "n.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n", ":3: non-finite value 'nan'", "expected a vertex coordinate");
+  expect_input_error(dir, "i.obj", "v 0 0 0\nv 1 0 inf\nv 0 1 0\nf 1 2 3\n", ":2: non-finite", "");
+  expect_input_error(dir, "e.obj", "v 0 0 0\nv 1 0 1e999\nv 0 1 0\nf 1 2 3\n", ":2:", "");
+  expect_input_error(dir, "x.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", ":4: expected a vertex index", "'x'");
+  expect_input_error(dir, "a.ply",
+                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 NaN 0\n0 1 0\n3 0 1 2\n",
+                     ":11: non-finite", "");
+  expect_input_error(dir, "s.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 q\n",
+                     ":5: expected a vertex coordinate", "");
+}
+
+TEST(ReadingErrors, IndicesOutOfRangeAndShortFaces) {
+  TempDir dir;
+  expect_input_error(dir, "r.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", ":6: vertex index 3 out of range", "");
+  expect_input_error(dir, "m.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", ":6: vertex index -1 out of range", "");
+  expect_input_error(dir, "r.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", ":4: vertex index 4 out of range", "");
+  expect_input_error(dir, "z.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", ":4: vertex index 0 out of range", "");
+  expect_input_error(dir, "s.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", ":6: face with 2 vertices", "");
+  expect_input_error(dir, "s.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n", ":3: face with 2 vertices", "");
+  expect_input_error(dir, "r.ply",
+                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
+                     ":13: face 0: vertex index 7 out of range", "");
+}
+
+TEST(ReadingErrors, EmptyMeshes) {
+  TempDir dir;
+  expect_input_error(dir, "e.off", "OFF\n0 0 0\n", ": empty mesh", "no vertices");
+  expect_input_error(dir, "v.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", ": empty mesh", "no faces");
+  expect_input_error(dir, "e.obj", "# nothing\n", ": empty mesh", "");
+  expect_input_error(dir, "d.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", ": empty mesh", "degenerate");
+  expect_input_error(dir, "e.stl", "", ": truncated file", "");
+  expect_input_error(dir, "n.off", "", ":1: not an OFF file", "");
+  expect_input_error(dir, "p.ply",
+                     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                     "end_header\n0 0 0\n",
+                     ": empty mesh", "no face element");
+}
+
+// Mutated files: every outcome is a valid mesh or a tpdm::Error, never a
+// crash, a hang or another exception; valid meshes go through the metric.
+TEST(ReadingFuzz, MutatedFilesNeverCrash) {
+  TempDir dir;
+  Mesh base = test::tetrahedron();
+  base.points.push_back({0.3, 0.3, 0.3});
+  base.triangles.push_back({1, 4, 3});
+  std::vector<std::pair<std::string, std::string>> seeds;
+  for (const std::string name : {"f.off", "f.obj", "f.ply", "f.stl"}) {
+    for (bool binary : {true, false}) {
+      write_mesh(base, dir.file(name), WriteOptions{binary});
+      seeds.emplace_back(name, test::read_bytes(dir.file(name)));
+    }
+  }
+  seeds.emplace_back("f.ply", ply_big_endian_triangle());
+  std::mt19937 rng(12345);
+  std::size_t parsed = 0, rejected = 0;
+  for (const auto& [name, seed] : seeds) {
+    for (int iter = 0; iter < 600; ++iter) {
+      std::string s = seed;
+      const int edits = 1 + static_cast<int>(rng() % 4);
+      for (int k = 0; k < edits; ++k) {
+        const std::size_t pos = s.empty() ? 0 : rng() % s.size();
+        switch (rng() % 5) {
+          case 0: if (!s.empty()) s[pos] = static_cast<char>(rng()); break;                  // flip a byte
+          case 1: s.resize(pos); break;                                                         // truncate
+          case 2: s.insert(pos, 1, "0123456789-.e \n/#"[rng() % 17]); break;                   // insert
+          case 3: if (!s.empty()) s.erase(pos, 1 + rng() % 8); break;                           // delete
+          case 4: s.insert(pos, s.substr(rng() % (s.size() + 1), rng() % 16)); break;           // duplicate
+        }
+      }
+      try {
+        const Mesh m = parse_mesh(s, format_from_path(name), name);
+        for (const Triangle& t : m.triangles)
+          for (Index v : t) ASSERT_LT(v, m.points.size());
+        ++parsed;
+        try {
+          const Result r = compare(m, m);
+          EXPECT_TRUE(std::isfinite(r.tpdm) && r.tpdm >= 0) << r.tpdm;
+        } catch (const Error& e) {
+          EXPECT_NE(e.code(), ErrorCode::internal) << e.what();
+        }
+      } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::bad_input) << e.what();
+        ++rejected;
+      }
+    }
+  }
+  EXPECT_GT(parsed, 100u);
+  EXPECT_GT(rejected, 100u);
+}
