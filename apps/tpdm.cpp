@@ -25,8 +25,9 @@ void add_curvature_options(CLI::App* cmd, Options& o) {
   cmd->add_flag_callback(
       "--axis-aligned-box", [&o] { o.box = BoxKind::axis_aligned; },
       "take the radius from the axis-aligned box, as the paper (default: principal-axes box, rotation-invariant)");
-  cmd->add_flag("!--no-border-compensation", o.compensate_borders,
-                "plain eq. 1 at borders (default: compensate the strip that has no dihedral angle)");
+  cmd->add_flag_callback(
+      "--no-border-compensation", [&o] { o.compensate_borders = false; },
+      "plain eq. 1 at borders (default: compensate the strip that has no dihedral angle)");
 }
 
 void add_metric_options(CLI::App* cmd, Options& o) {
@@ -46,8 +47,9 @@ void add_metric_options(CLI::App* cmd, Options& o) {
   cmd->add_option("--score-b", o.score_b, "b of the psychometric score (eq. 7)")->capture_default_str();
   cmd->add_option("--local-percentile", o.local_percentile, "percentile of LTPDM reported as ltpdm_p95")
       ->capture_default_str();
-  cmd->add_flag("!--no-component-fix", o.fix_components,
-                "do not repair vertices that project onto another touching component (Sec. 4.1)");
+  cmd->add_flag_callback(
+      "--no-component-fix", [&o] { o.fix_components = false; },
+      "do not repair vertices that project onto another touching component (Sec. 4.1)");
 }
 
 }  // namespace

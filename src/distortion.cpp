@@ -28,7 +28,7 @@ double uniform01(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) 
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
-std::vector<double> vertex_roughness(const Mesh& mesh, double radius_ratio) {
+std::vector<double> vertex_roughness(const Mesh& mesh, double radius_ratio, int smoothing) {
   const Adjacency adj = build_adjacency(mesh);
   const CurvatureField field = curvature_tensors(mesh, adj, radius_ratio * box_diagonal(mesh));
   const Options defaults;
@@ -44,13 +44,24 @@ std::vector<double> vertex_roughness(const Mesh& mesh, double radius_ratio) {
   const std::vector<double> w = roughness_weights(mesh, adj, field, ro).weight();
   std::vector<double> r(w.size());
   for (std::size_t v = 0; v < w.size(); ++v) r[v] = 1.0 - w[v];
+  // Averaged over the 1-ring `smoothing` times: regions become patches of
+  // the surface rather than scattered vertices (docs/choices.md).
+  std::vector<double> next(r.size());
+  for (int it = 0; it < smoothing; ++it) {
+    for (std::size_t v = 0; v < r.size(); ++v) {
+      double sum = r[v];
+      for (Index j : adj.neighbours(static_cast<Index>(v))) sum += r[j];
+      next[v] = sum / static_cast<double>(1 + adj.neighbours(static_cast<Index>(v)).size());
+    }
+    r.swap(next);
+  }
   return r;
 }
 
 std::vector<std::uint8_t> select_region(const Mesh& mesh, Region region, double radius_ratio) {
   const std::vector<std::uint8_t> used = referenced_vertices(mesh);
   if (region == Region::all) return used;
-  const std::vector<double> rough = vertex_roughness(mesh, radius_ratio);
+  const std::vector<double> rough = vertex_roughness(mesh, radius_ratio, kRegionSmoothing);
   std::vector<Index> order;
   for (std::size_t v = 0; v < used.size(); ++v)
     if (used[v]) order.push_back(static_cast<Index>(v));

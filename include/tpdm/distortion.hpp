@@ -23,12 +23,16 @@ struct NoiseOptions {
 };
 
 // Roughness per vertex, the one behind the metric's masking weights:
-// 1 - RW_gamma * RW_kappa of the mesh compared with itself at the given
-// radius ratio (0 smoothest, 0.99 roughest).
-std::vector<double> vertex_roughness(const Mesh& mesh, double radius_ratio = 0.005);
+// 1 - RW_gamma * RW_kappa at the given radius ratio (0 smoothest, 0.99
+// roughest), then averaged `smoothing` times over the 1-ring.
+std::vector<double> vertex_roughness(const Mesh& mesh, double radius_ratio = 0.005, int smoothing = 0);
+
+// Ring averages applied before the halves of select_region are taken.
+inline constexpr int kRegionSmoothing = 5;
 
 // selected[v] = 1 for the vertices of `region`: all referenced vertices, or
-// the half with the lowest (smooth) or highest (rough) roughness.
+// the half with the lowest (smooth) or highest (rough) roughness, smoothed
+// kRegionSmoothing times so that the halves are patches of the surface.
 std::vector<std::uint8_t> select_region(const Mesh& mesh, Region region, double radius_ratio = 0.005);
 
 // Moves every selected vertex; reproducible for a given seed, whatever the
