@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tpdm/error.hpp"
+
 namespace tpdm {
 
 double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2) {
@@ -42,84 +44,48 @@ EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adj) {
   return g;
 }
 
-namespace {
-
-// Signed area of triangle (0, A, B) ∩ disk(0, R) in the plane of unit normal n.
-double wedge_disk_area(const Vec3& A, const Vec3& B, double R2, const Vec3& n) {
-  auto sector = [&](const Vec3& x, const Vec3& y) { return 0.5 * R2 * std::atan2(n.dot(x.cross(y)), x.dot(y)); };
-  const Vec3 D = B - A;
-  const double a = D.squaredNorm();
-  if (a == 0) return 0;
-  const double bq = A.dot(D);
-  const double c = A.squaredNorm() - R2;
-  const double disc = bq * bq - a * c;
-  if (disc <= 0) return sector(A, B);  // the line misses the disk
-  const double s = std::sqrt(disc);
-  const double t1 = (-bq - s) / a;
-  const double t2 = (-bq + s) / a;
-  if (t1 >= 1 || t2 <= 0) return sector(A, B);  // the chord lies beyond the segment
-  // Sectors only for the pieces outside the disk: an end inside is used as it
-  // is, so that no sector is taken between two nearly equal tiny vectors.
-  Vec3 P1 = A, P2 = B;
-  double area = 0;
-  if (t1 > 0) {
-    P1 = A + t1 * D;
-    area += sector(A, P1);
+FaceGeometry face_geometry(const Mesh& mesh) {
+  const std::size_t nf = mesh.triangles.size();
+  FaceGeometry g;
+  g.area.resize(nf);
+  g.normal.resize(nf);
+#pragma omp parallel for schedule(static)
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Triangle& t = mesh.triangles[f];
+    const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+    const double len = n.norm();
+    g.area[f] = 0.5 * len;
+    g.normal[f] = len > 0 ? Vec3(n / len) : Vec3::UnitZ();
   }
-  if (t2 < 1) {
-    P2 = A + t2 * D;
-    area += sector(P2, B);
-  }
-  return area + 0.5 * n.dot(P1.cross(P2));
-}
-
-}  // namespace
-
-double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius) {
-  Vec3 n = (b - a).cross(c - a);
-  const double len = n.norm();
-  if (len == 0) return 0;
-  n /= len;
-  const double d = (center - a).dot(n);
-  const double R2 = radius * radius - d * d;
-  if (R2 <= 0) return 0;
-  const Vec3 o = center - d * n;
-  const double total = wedge_disk_area(a - o, b - o, R2, n) + wedge_disk_area(b - o, c - o, R2, n) +
-                       wedge_disk_area(c - o, a - o, R2, n);
-  return std::abs(total);
-}
-
-double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, double radius) {
-  const Vec3 d = q - p;
-  const double a = d.squaredNorm();
-  if (a == 0) return 0;
-  const Vec3 m = p - center;
-  const double b = m.dot(d);
-  const double c = m.squaredNorm() - radius * radius;
-  const double disc = b * b - a * c;
-  if (disc <= 0) return 0;
-  const double s = std::sqrt(disc);
-  const double t0 = std::clamp((-b - s) / a, 0.0, 1.0);
-  const double t1 = std::clamp((-b + s) / a, 0.0, 1.0);
-  return (t1 - t0) * std::sqrt(a);
+  return g;
 }
 
 BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const EdgeGeometry& edges,
-                               const std::vector<double>& face_area, Index v, double radius,
-                               BallWorkspace& ws, bool compensate_borders) {
+                               const FaceGeometry& faces, Index v, double radius, BallWorkspace& ws,
+                               bool compensate_borders) {
   const Vec3& c = mesh.points[v];
   const double r2 = radius * radius;
-  const Index mark = v + 1;
-  auto inside = [&](Index u) { return (mesh.points[u] - c).squaredNorm() <= r2; };
+  const std::uint32_t in_mark = 2 * (v + 1), out_mark = in_mark + 1;
+  // Inside test, once per vertex and ball; vertices found inside join the walk.
+  auto inside = [&](Index u) {
+    const std::uint32_t s = ws.stamp[u];
+    if (s == in_mark) return true;
+    if (s == out_mark) return false;
+    const bool in = (mesh.points[u] - c).squaredNorm() <= r2;
+    ws.stamp[u] = in ? in_mark : out_mark;
+    if (in) ws.queue.push_back(u);
+    return in;
+  };
   // Symmetric accumulator: xx, yy, zz, xy, xz, yz.
   double t[6] = {0, 0, 0, 0, 0, 0};
   double area = 0;
   ws.queue.clear();
   ws.border.clear();
   ws.queue.push_back(v);
-  ws.stamp[v] = mark;
+  ws.stamp[v] = in_mark;
   for (std::size_t qi = 0; qi < ws.queue.size(); ++qi) {
     const Index u = ws.queue[qi];
+    const Vec3& pu = mesh.points[u];
     const auto ring = adj.neighbours(u);
     const auto ring_edges = adj.neighbour_edges(u);
     for (std::size_t k = 0; k < ring.size(); ++k) {
@@ -127,21 +93,23 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
       const Index e = ring_edges[k];
       double len;
       if (inside(w)) {
-        if (ws.stamp[w] != mark) {
-          ws.stamp[w] = mark;
-          ws.queue.push_back(w);
-        }
         if (u > w) continue;  // counted from the smaller end
         len = edges.length[e];
       } else {
-        len = segment_ball_length(mesh.points[u], mesh.points[w], c, radius);
+        // From u (inside) to the sphere: the positive root of |pu + t d - c| = r.
+        const Vec3 d = mesh.points[w] - pu;
+        const Vec3 m = pu - c;
+        const double a = d.squaredNorm(), b = m.dot(d), cc = m.squaredNorm() - r2;
+        len = (-b + std::sqrt(std::max(0.0, b * b - a * cc))) / a * edges.length[e];
       }
       const double beta = edges.beta[e];
       if (compensate_borders && adj.edge_kind[e] == EdgeKind::border) {
         // Area without dihedral angle along this edge: the half-height strip
         // of its triangle, 3/4 of the triangle's part in the ball.
-        const Triangle& tri = mesh.triangles[adj.edge_faces[e][0]];
-        const double a = triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], c, radius);
+        const Index f = adj.edge_faces[e][0];
+        const Triangle& tri = mesh.triangles[f];
+        const double a = triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]],
+                                            faces.normal[f], c, radius);
         ws.border.push_back({edges.direction[e], kBorderStripFraction * a});
       }
       if (beta == 0) continue;
@@ -155,21 +123,23 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
       t[5] += s * d[1] * d[2];
     }
     for (Index f : adj.faces(u)) {
-      // Each triangle once: from the smallest-index vertex of it inside the ball.
+      // Each triangle once: from the smallest-index vertex of it inside the
+      // ball. Its other vertices are neighbours of u, already classified.
       const Triangle& tri = mesh.triangles[f];
       bool all = true;
       bool first = true;
       for (Index x : tri) {
         if (x == u) continue;
-        if (inside(x)) {
+        if (ws.stamp[x] == in_mark) {
           if (x < u) first = false;
         } else {
           all = false;
         }
       }
       if (!first) continue;
-      area += all ? face_area[f]
-                  : triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], c, radius);
+      area += all ? faces.area[f]
+                  : triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]],
+                                       faces.normal[f], c, radius);
     }
   }
   BallTensor out;
@@ -223,8 +193,9 @@ Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
 CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double radius,
                                  const CurvatureOptions& options) {
   const std::size_t nv = mesh.points.size();
+  if (nv >= (std::size_t{1} << 31)) throw Error(ErrorCode::bad_input, "meshes of 2^31 vertices or more are not supported");
   const EdgeGeometry edges = edge_geometry(mesh, adj);
-  const std::vector<double> face_area = triangle_areas(mesh);
+  const FaceGeometry faces = face_geometry(mesh);
   CurvatureField field;
   field.kmin.assign(nv, 0.0);
   field.kmax.assign(nv, 0.0);
@@ -240,7 +211,7 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
 #pragma omp for schedule(dynamic, 512)
     for (std::size_t v = 0; v < nv; ++v) {
       if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;  // unreferenced
-      const BallTensor b = curvature_tensor_at(mesh, adj, edges, face_area, static_cast<Index>(v), radius, ws,
+      const BallTensor b = curvature_tensor_at(mesh, adj, edges, faces, static_cast<Index>(v), radius, ws,
                                                options.compensate_borders);
       const Principal p = principal_curvatures(b.tensor, field.normal[v]);
       field.kmin[v] = p.kmin;

@@ -10,6 +10,8 @@
 namespace tpdm {
 namespace detail {
 
+constexpr double kMaxCoordinate = 1e150;
+
 double parse_coordinate(const TextCursor& cursor, std::string_view token, const char* what) {
   if (token.empty()) cursor.fail(std::string("unexpected end of line: expected ") + what);
   const char* first = token.data();
@@ -51,6 +53,10 @@ void MeshBuilder::add_polygon(std::span<const Index> polygon) {
 Mesh MeshBuilder::finish(ReadReport* report) {
   if (mesh_.points.empty()) throw_input_error(name_, 0, "empty mesh: no vertices");
   if (mesh_.triangles.empty()) throw_input_error(name_, 0, "empty mesh: no faces");
+  // Squared lengths of larger coordinates overflow double precision.
+  for (std::size_t v = 0; v < mesh_.points.size(); ++v)
+    if (mesh_.points[v].cwiseAbs().maxCoeff() > kMaxCoordinate)
+      throw_input_error(name_, 0, "vertex " + std::to_string(v) + ": coordinate out of range (larger than 1e150)");
   // Repeated index, or zero area relative to the longest edge squared.
   std::size_t dropped = 0;
   std::size_t kept = 0;

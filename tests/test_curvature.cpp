@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "surfaces.hpp"
 #include "tpdm/adjacency.hpp"
@@ -135,7 +136,7 @@ TEST(Curvature, BallInsideTheOneRingMatchesEquationOneByHand) {
   const double r = 0.4;
   BallWorkspace ws;
   ws.stamp.assign(m.points.size(), 0);
-  const BallTensor b = curvature_tensor_at(m, adj, edges, triangle_areas(m), 0, r, ws);
+  const BallTensor b = curvature_tensor_at(m, adj, edges, face_geometry(m), 0, r, ws);
 
   Mat3 expected = Mat3::Zero();
   double area = 0;
@@ -176,6 +177,28 @@ TEST(Curvature, TriangleBallAreaIsExact) {
   EXPECT_EQ(triangle_ball_area(a, b, c, Vec3(0.5, 0.5, 2), 1), 0.0);
   // Centre on an edge midpoint: half disk.
   EXPECT_NEAR(triangle_ball_area(a, b, c, Vec3(1, 0, 0), 0.3), std::numbers::pi * 0.09 / 2, 1e-13);
+}
+
+TEST(Curvature, TriangleBallAreaAgreesWithSampling) {
+  // Random triangles and balls, against a dense sampling of the triangle.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 90; ++trial) {
+    const Vec3 a(u(rng), u(rng), 0.2 * u(rng)), b(u(rng), u(rng), 0.2 * u(rng)), c(u(rng), u(rng), 0.2 * u(rng));
+    const Vec3 center(0.5 * u(rng), 0.5 * u(rng), 0.3 * u(rng));
+    // Every third ball passes exactly through a vertex: the rounding-prone case.
+    const double radius = trial % 3 == 0 ? (b - center).norm() : 0.2 + 0.8 * (u(rng) + 1) / 2;
+    const int n = 400;
+    double inside = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j) {
+        const double s = (i + 1.0 / 3) / n, t = (j + 1.0 / 3) / n;  // centroids of a regular subdivision
+        inside += (a + s * (b - a) + t * (c - a) - center).norm() <= radius;
+      }
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    const double sampled = area * inside / (n * (n + 1) / 2.0);
+    EXPECT_NEAR(triangle_ball_area(a, b, c, center, radius), sampled, 0.01 * area + 1e-3) << "trial " << trial;
+  }
 }
 
 TEST(Curvature, SegmentClippedToTheBall) {

@@ -186,6 +186,7 @@ TEST(ReadingErrors, NonNumericTokensAndNonFiniteCoordinates) {
                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 NaN 0\n0 1 0\n3 0 1 2\n",
                      ":11: non-finite", "");
+  expect_input_error(dir, "h.off", "OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n", ": vertex 1: coordinate out of range", "");
   expect_input_error(dir, "s.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 q\n",
                      ":5: expected a vertex coordinate", "");
 }

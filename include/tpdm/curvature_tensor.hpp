@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "tpdm/adjacency.hpp"
+#include "tpdm/ball_geometry.hpp"
 #include "tpdm/mesh.hpp"
 
 namespace tpdm {
@@ -41,17 +42,19 @@ EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adjacency);
 // triangle (b, a, c2), in (-pi, pi]; the atan2 form.
 double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2);
 
-// Area of triangle (a, b, c) inside the ball (center, radius), exact: the ball
-// cuts the triangle's plane in a disk, intersected with the triangle.
-double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius);
+// Per-triangle data: area and unit normal.
+struct FaceGeometry {
+  std::vector<double> area;
+  std::vector<Vec3> normal;
+};
 
-// Length of segment [p, q] inside the ball; exact for a convex ball and a
-// segment that starts inside (the only case eq. 1 needs).
-double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, double radius);
+FaceGeometry face_geometry(const Mesh& mesh);
 
 // Reusable buffers of the ball walk (one per thread).
 struct BallWorkspace {
-  std::vector<Index> stamp;  // stamp[u] == v + 1 when u is visited from v
+  // stamp[u] == 2 (v + 1) when u is inside the ball of v, 2 (v + 1) + 1 when
+  // it was found outside: each distance is computed once per ball.
+  std::vector<std::uint32_t> stamp;
   std::vector<Index> queue;
   std::vector<std::pair<Vec3, double>> border;  // border edges in the ball: direction, missing area
 };
@@ -70,9 +73,10 @@ struct CurvatureOptions {
 };
 
 // Eq. 1 at vertex v.
+// `workspace.stamp` must hold one zero-initialised entry per vertex.
 BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adjacency, const EdgeGeometry& edges,
-                               const std::vector<double>& face_area, Index v, double radius,
-                               BallWorkspace& workspace, bool compensate_borders = true);
+                               const FaceGeometry& faces, Index v, double radius, BallWorkspace& workspace,
+                               bool compensate_borders = true);
 
 // Curvature amplitudes and directions from T. Of the three eigenvectors, the
 // one most aligned with the vertex normal is the normal; of the other two,
