@@ -92,15 +92,13 @@ double triangle_disk_area(const P2 p[3], double R2) {
 
 }  // namespace
 
-double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n, const Vec3& center,
-                          double radius) {
+double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& e1, const Vec3& e2,
+                          const Vec3& n, const Vec3& center, double radius) {
   const double d = (center - a).dot(n);
   const double R2 = radius * radius - d * d;
   if (!(R2 > 0)) return 0;
-  // Coordinates in the plane, relative to the centre's projection; (e1, e2, n) is right-handed,
-  // so the triangle is counter-clockwise.
-  const Vec3 e1 = (b - a).normalized();
-  const Vec3 e2 = n.cross(e1);
+  // Coordinates in the plane relative to the centre's projection; the frame
+  // is right-handed, so the triangle is counter-clockwise.
   P2 p[3];
   const Vec3* v[3] = {&a, &b, &c};
   for (int k = 0; k < 3; ++k) {
@@ -114,7 +112,9 @@ double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
   const Vec3 n = (b - a).cross(c - a);
   const double len = n.norm();
   if (len == 0) return 0;
-  return triangle_ball_area(a, b, c, n / len, center, radius);
+  const Vec3 e1 = (b - a).normalized();
+  const Vec3 un = n / len;
+  return triangle_ball_area(a, b, c, e1, un.cross(e1), un, center, radius);
 }
 
 double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, double radius) {

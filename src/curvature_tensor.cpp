@@ -18,18 +18,16 @@ double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& 
 
 EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adj) {
   const std::size_t ne = adj.edge_count();
-  EdgeGeometry g;
-  g.beta.assign(ne, 0.0);
-  g.direction.resize(ne);
-  g.length.resize(ne);
+  EdgeGeometry g(ne);
 #pragma omp parallel for schedule(static)
   for (std::size_t e = 0; e < ne; ++e) {
     const auto [ia, ib] = adj.edge_vertices[e];
     const Vec3& a = mesh.points[ia];
     const Vec3& b = mesh.points[ib];
     const Vec3 d = b - a;
-    g.length[e] = d.norm();
-    g.direction[e] = d / g.length[e];
+    g[e].length = d.norm();
+    g[e].direction = d / g[e].length;
+    g[e].beta = 0;
     if (adj.edge_kind[e] != EdgeKind::interior) continue;
     // edge_faces[e][0] runs a->b, edge_faces[e][1] runs b->a.
     auto opposite = [&](Index f) {
@@ -38,7 +36,7 @@ EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adj) {
         if (v != ia && v != ib) return v;
       return t[0];
     };
-    g.beta[e] = dihedral_angle(a, b, mesh.points[opposite(adj.edge_faces[e][0])],
+    g[e].beta = dihedral_angle(a, b, mesh.points[opposite(adj.edge_faces[e][0])],
                                mesh.points[opposite(adj.edge_faces[e][1])]);
   }
   return g;
@@ -48,14 +46,16 @@ FaceGeometry face_geometry(const Mesh& mesh) {
   const std::size_t nf = mesh.triangles.size();
   FaceGeometry g;
   g.area.resize(nf);
-  g.normal.resize(nf);
+  g.frame.resize(nf);
 #pragma omp parallel for schedule(static)
   for (std::size_t f = 0; f < nf; ++f) {
     const Triangle& t = mesh.triangles[f];
     const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
     const double len = n.norm();
     g.area[f] = 0.5 * len;
-    g.normal[f] = len > 0 ? Vec3(n / len) : Vec3::UnitZ();
+    const Vec3 un = len > 0 ? Vec3(n / len) : Vec3::UnitZ();
+    const Vec3 e1 = (mesh.points[t[1]] - mesh.points[t[0]]).normalized();
+    g.frame[f] = {e1, un.cross(e1), un};
   }
   return g;
 }
@@ -76,6 +76,12 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
     if (in) ws.queue.push_back(u);
     return in;
   };
+  auto face_ball_area = [&](Index f) {
+    const Triangle& tri = mesh.triangles[f];
+    const FaceFrame& fr = faces.frame[f];
+    return triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], fr.e1, fr.e2,
+                              fr.normal, c, radius);
+  };
   // Symmetric accumulator: xx, yy, zz, xy, xz, yz.
   double t[6] = {0, 0, 0, 0, 0, 0};
   double area = 0;
@@ -94,26 +100,24 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
       double len;
       if (inside(w)) {
         if (u > w) continue;  // counted from the smaller end
-        len = edges.length[e];
+        len = edges[e].length;
       } else {
         // From u (inside) to the sphere: the positive root of |pu + t d - c| = r.
         const Vec3 d = mesh.points[w] - pu;
         const Vec3 m = pu - c;
         const double a = d.squaredNorm(), b = m.dot(d), cc = m.squaredNorm() - r2;
-        len = (-b + std::sqrt(std::max(0.0, b * b - a * cc))) / a * edges.length[e];
+        len = (-b + std::sqrt(std::max(0.0, b * b - a * cc))) / a * edges[e].length;
       }
-      const double beta = edges.beta[e];
+      const EdgeData& ed = edges[e];
+      const double beta = ed.beta;
       if (compensate_borders && adj.edge_kind[e] == EdgeKind::border) {
         // Area without dihedral angle along this edge: the half-height strip
         // of its triangle, 3/4 of the triangle's part in the ball.
-        const Index f = adj.edge_faces[e][0];
-        const Triangle& tri = mesh.triangles[f];
-        const double a = triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]],
-                                            faces.normal[f], c, radius);
-        ws.border.push_back({edges.direction[e], kBorderStripFraction * a});
+        const double a = face_ball_area(adj.edge_faces[e][0]);
+        ws.border.push_back({ed.direction, kBorderStripFraction * a});
       }
       if (beta == 0) continue;
-      const Vec3& d = edges.direction[e];
+      const Vec3& d = ed.direction;
       const double s = beta * len;
       t[0] += s * d[0] * d[0];
       t[1] += s * d[1] * d[1];
@@ -137,9 +141,7 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
         }
       }
       if (!first) continue;
-      area += all ? faces.area[f]
-                  : triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]],
-                                       faces.normal[f], c, radius);
+      area += all ? faces.area[f] : face_ball_area(f);
     }
   }
   BallTensor out;

@@ -6,11 +6,12 @@
 
 namespace tpdm {
 
-// Area of triangle (a, b, c) with unit normal n inside the ball (center,
-// radius), exact: the ball cuts the triangle's plane in a disk, intersected
-// with the triangle as a polygon plus one circular sector per arc.
-double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n, const Vec3& center,
-                          double radius);
+// Area of triangle (a, b, c) inside the ball (center, radius), exact: the
+// ball cuts the triangle's plane in a disk, intersected with the triangle as
+// a polygon plus one circular sector per arc. (e1, e2, n) is an orthonormal
+// frame with n the unit normal of the triangle.
+double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& e1, const Vec3& e2,
+                          const Vec3& n, const Vec3& center, double radius);
 double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius);
 
 // Length of segment [p, q] inside the ball.

@@ -29,12 +29,13 @@ namespace tpdm {
 
 using Mat3 = Eigen::Matrix3d;
 
-// Per-edge data of eq. 1: signed dihedral angle, unit direction, length.
-struct EdgeGeometry {
-  std::vector<double> beta;
-  std::vector<Vec3> direction;  // from edge_vertices[e][0] to edge_vertices[e][1]
-  std::vector<double> length;
+// Per-edge data of eq. 1, one record per edge (read together in the walk).
+struct EdgeData {
+  Vec3 direction;  // unit, from edge_vertices[e][0] to edge_vertices[e][1]
+  double beta;     // signed dihedral angle (0 without one)
+  double length;
 };
+using EdgeGeometry = std::vector<EdgeData>;
 
 EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adjacency);
 
@@ -42,10 +43,14 @@ EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adjacency);
 // triangle (b, a, c2), in (-pi, pi]; the atan2 form.
 double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2);
 
-// Per-triangle data: area and unit normal.
+// Per-triangle data: area and an orthonormal frame (e1 along the first
+// edge, e2 = normal x e1, normal), for the exact clipping by the ball.
+struct FaceFrame {
+  Vec3 e1, e2, normal;
+};
 struct FaceGeometry {
   std::vector<double> area;
-  std::vector<Vec3> normal;
+  std::vector<FaceFrame> frame;
 };
 
 FaceGeometry face_geometry(const Mesh& mesh);
