@@ -60,9 +60,37 @@ FaceGeometry face_geometry(const Mesh& mesh) {
   return g;
 }
 
-BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const EdgeGeometry& edges,
-                               const FaceGeometry& faces, Index v, double radius, BallWorkspace& ws,
-                               bool compensate_borders) {
+BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
+  BallData d;
+  d.edges = edge_geometry(mesh, adj);
+  d.faces = face_geometry(mesh);
+  const std::size_t nv = mesh.points.size();
+  d.stars.resize(nv);
+#pragma omp parallel for schedule(static, 4096)
+  for (std::size_t v = 0; v < nv; ++v) {
+    VertexStar& st = d.stars[v];
+    for (double& x : st.tensor) x = 0;
+    st.area = 0;
+    st.on_border = false;
+    for (Index e : adj.neighbour_edges(static_cast<Index>(v))) {
+      const EdgeData& ed = d.edges[e];
+      st.on_border |= adj.edge_kind[e] == EdgeKind::border;
+      const double s = 0.5 * ed.beta * ed.length;
+      const Vec3& u = ed.direction;
+      st.tensor[0] += s * u[0] * u[0];
+      st.tensor[1] += s * u[1] * u[1];
+      st.tensor[2] += s * u[2] * u[2];
+      st.tensor[3] += s * u[0] * u[1];
+      st.tensor[4] += s * u[0] * u[2];
+      st.tensor[5] += s * u[1] * u[2];
+    }
+    for (Index f : adj.faces(static_cast<Index>(v))) st.area += d.faces.area[f] / 3.0;
+  }
+  return d;
+}
+
+BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const BallData& data, Index v,
+                               double radius, BallWorkspace& ws, bool compensate_borders) {
   const Vec3& c = mesh.points[v];
   const double r2 = radius * radius;
   const std::uint32_t in_mark = 2 * (v + 1), out_mark = in_mark + 1;
@@ -78,12 +106,20 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
   };
   auto face_ball_area = [&](Index f) {
     const Triangle& tri = mesh.triangles[f];
-    const FaceFrame& fr = faces.frame[f];
+    const FaceFrame& fr = data.faces.frame[f];
     return triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], fr.e1, fr.e2,
                               fr.normal, c, radius);
   };
   // Symmetric accumulator: xx, yy, zz, xy, xz, yz.
   double t[6] = {0, 0, 0, 0, 0, 0};
+  auto add = [&t](double s, const Vec3& d) {
+    t[0] += s * d[0] * d[0];
+    t[1] += s * d[1] * d[1];
+    t[2] += s * d[2] * d[2];
+    t[3] += s * d[0] * d[1];
+    t[4] += s * d[0] * d[2];
+    t[5] += s * d[1] * d[2];
+  };
   double area = 0;
   ws.queue.clear();
   ws.border.clear();
@@ -91,44 +127,44 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
   ws.stamp[v] = in_mark;
   for (std::size_t qi = 0; qi < ws.queue.size(); ++qi) {
     const Index u = ws.queue[qi];
-    const Vec3& pu = mesh.points[u];
     const auto ring = adj.neighbours(u);
     const auto ring_edges = adj.neighbour_edges(u);
+    bool frontier = data.stars[u].on_border;
+    for (Index w : ring) frontier |= !inside(w);
+    if (!frontier) {
+      // u, its edges and its triangles lie wholly in the ball.
+      const VertexStar& st = data.stars[u];
+      for (int k = 0; k < 6; ++k) t[k] += st.tensor[k];
+      area += st.area;
+      continue;
+    }
+    // Each edge: half from each end inside, or the clipped part from its only end inside.
+    const Vec3& pu = mesh.points[u];
     for (std::size_t k = 0; k < ring.size(); ++k) {
       const Index w = ring[k];
-      const Index e = ring_edges[k];
+      const EdgeData& ed = data.edges[ring_edges[k]];
+      const bool w_in = ws.stamp[w] == in_mark;
+      if (compensate_borders && adj.edge_kind[ring_edges[k]] == EdgeKind::border && (!w_in || u < w)) {
+        // Area without dihedral angle along this edge: the half-height strip
+        // of its triangle, 3/4 of the triangle's part in the ball.
+        ws.border.push_back({ed.direction, kBorderStripFraction * face_ball_area(adj.edge_faces[ring_edges[k]][0])});
+      }
+      if (ed.beta == 0) continue;
       double len;
-      if (inside(w)) {
-        if (u > w) continue;  // counted from the smaller end
-        len = edges[e].length;
+      if (w_in) {
+        len = 0.5 * ed.length;
       } else {
         // From u (inside) to the sphere: the positive root of |pu + t d - c| = r.
         const Vec3 d = mesh.points[w] - pu;
         const Vec3 m = pu - c;
         const double a = d.squaredNorm(), b = m.dot(d), cc = m.squaredNorm() - r2;
-        len = (-b + std::sqrt(std::max(0.0, b * b - a * cc))) / a * edges[e].length;
+        len = (-b + std::sqrt(std::max(0.0, b * b - a * cc))) / a * ed.length;
       }
-      const EdgeData& ed = edges[e];
-      const double beta = ed.beta;
-      if (compensate_borders && adj.edge_kind[e] == EdgeKind::border) {
-        // Area without dihedral angle along this edge: the half-height strip
-        // of its triangle, 3/4 of the triangle's part in the ball.
-        const double a = face_ball_area(adj.edge_faces[e][0]);
-        ws.border.push_back({ed.direction, kBorderStripFraction * a});
-      }
-      if (beta == 0) continue;
-      const Vec3& d = ed.direction;
-      const double s = beta * len;
-      t[0] += s * d[0] * d[0];
-      t[1] += s * d[1] * d[1];
-      t[2] += s * d[2] * d[2];
-      t[3] += s * d[0] * d[1];
-      t[4] += s * d[0] * d[2];
-      t[5] += s * d[1] * d[2];
+      add(ed.beta * len, ed.direction);
     }
     for (Index f : adj.faces(u)) {
-      // Each triangle once: from the smallest-index vertex of it inside the
-      // ball. Its other vertices are neighbours of u, already classified.
+      // A triangle wholly inside: a third from each vertex. One cut by the
+      // sphere: its exact part, once, from its smallest-index vertex inside.
       const Triangle& tri = mesh.triangles[f];
       bool all = true;
       bool first = true;
@@ -140,8 +176,8 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Edg
           all = false;
         }
       }
-      if (!first) continue;
-      area += all ? faces.area[f] : face_ball_area(f);
+      if (all) area += data.faces.area[f] / 3.0;
+      else if (first) area += face_ball_area(f);
     }
   }
   BallTensor out;
@@ -196,8 +232,7 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
                                  const CurvatureOptions& options) {
   const std::size_t nv = mesh.points.size();
   if (nv >= (std::size_t{1} << 31)) throw Error(ErrorCode::bad_input, "meshes of 2^31 vertices or more are not supported");
-  const EdgeGeometry edges = edge_geometry(mesh, adj);
-  const FaceGeometry faces = face_geometry(mesh);
+  const BallData data = ball_data(mesh, adj);
   CurvatureField field;
   field.kmin.assign(nv, 0.0);
   field.kmax.assign(nv, 0.0);
@@ -213,7 +248,7 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
 #pragma omp for schedule(dynamic, 512)
     for (std::size_t v = 0; v < nv; ++v) {
       if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;  // unreferenced
-      const BallTensor b = curvature_tensor_at(mesh, adj, edges, faces, static_cast<Index>(v), radius, ws,
+      const BallTensor b = curvature_tensor_at(mesh, adj, data, static_cast<Index>(v), radius, ws,
                                                options.compensate_borders);
       const Principal p = principal_curvatures(b.tensor, field.normal[v]);
       field.kmin[v] = p.kmin;

@@ -132,11 +132,10 @@ TEST(Curvature, BallInsideTheOneRingMatchesEquationOneByHand) {
   for (int k = 0; k < n; ++k)
     m.triangles.push_back({0, static_cast<Index>(1 + k), static_cast<Index>(1 + (k + 1) % n)});
   const Adjacency adj = build_adjacency(m);
-  const EdgeGeometry edges = edge_geometry(m, adj);
   const double r = 0.4;
   BallWorkspace ws;
   ws.stamp.assign(m.points.size(), 0);
-  const BallTensor b = curvature_tensor_at(m, adj, edges, face_geometry(m), 0, r, ws);
+  const BallTensor b = curvature_tensor_at(m, adj, ball_data(m, adj), 0, r, ws);
 
   Mat3 expected = Mat3::Zero();
   double area = 0;

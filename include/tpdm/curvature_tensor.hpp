@@ -55,6 +55,25 @@ struct FaceGeometry {
 
 FaceGeometry face_geometry(const Mesh& mesh);
 
+// What a vertex brings to every ball that holds it and all its neighbours:
+// half of each incident edge's term of eq. 1, a third of each incident
+// triangle's area. Inside such balls the walk adds these sums instead of
+// visiting the vertex's edges and triangles one by one.
+struct VertexStar {
+  double tensor[6];       // xx, yy, zz, xy, xz, yz of sum_e beta |e| / 2 ê êᵀ
+  double area;            // sum_f |f| / 3
+  bool on_border;         // has a border edge: always visited one by one
+};
+
+// Everything the ball walk reads, built once per mesh.
+struct BallData {
+  EdgeGeometry edges;
+  FaceGeometry faces;
+  std::vector<VertexStar> stars;
+};
+
+BallData ball_data(const Mesh& mesh, const Adjacency& adjacency);
+
 // Reusable buffers of the ball walk (one per thread).
 struct BallWorkspace {
   // stamp[u] == 2 (v + 1) when u is inside the ball of v, 2 (v + 1) + 1 when
@@ -79,9 +98,8 @@ struct CurvatureOptions {
 
 // Eq. 1 at vertex v.
 // `workspace.stamp` must hold one zero-initialised entry per vertex.
-BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adjacency, const EdgeGeometry& edges,
-                               const FaceGeometry& faces, Index v, double radius, BallWorkspace& workspace,
-                               bool compensate_borders = true);
+BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adjacency, const BallData& data, Index v,
+                               double radius, BallWorkspace& workspace, bool compensate_borders = true);
 
 // Curvature amplitudes and directions from T. Of the three eigenvectors, the
 // one most aligned with the vertex normal is the normal; of the other two,
