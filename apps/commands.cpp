@@ -1,5 +1,8 @@
 #include "commands.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -59,6 +62,31 @@ void put(std::string& out, double v) {
   out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
+// A progress line on stderr, only on a terminal, only once the work has
+// taken more than a second; nothing goes to stdout.
+class ProgressLine {
+ public:
+  explicit ProgressLine(const Common& common)
+      : enabled_(!common.quiet && isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
+  ~ProgressLine() {
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+  }
+  std::function<void(const char*, int, int)> callback() {
+    if (!enabled_) return {};
+    return [this](const char* stage, int index, int count) {
+      if (std::chrono::steady_clock::now() - start_ < std::chrono::seconds(1)) return;
+      std::fprintf(stderr, "\r\033[Ktpdm: [%d/%d] %s", index + 1, count, stage);
+      std::fflush(stderr);
+      shown_ = true;
+    };
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace
 
 void print_warnings(const std::vector<std::string>& warnings, const Common& common) {
@@ -69,7 +97,13 @@ void print_warnings(const std::vector<std::string>& warnings, const Common& comm
 int run_compare(const CompareArgs& a, const Common& common) {
   const Loaded ref = load(a.reference, common);
   const Loaded dist = load(a.distorted, common);
-  const Result r = compare(ref.mesh, dist.mesh, a.options);
+  Result r;
+  {
+    ProgressLine progress(common);
+    Options o = a.options;
+    o.progress = progress.callback();
+    r = compare(ref.mesh, dist.mesh, o);
+  }
   print_warnings(r.warnings, common);
   if (!a.map.empty()) {
     const double lo = a.map_range.empty() ? 0.0 : a.map_range[0];

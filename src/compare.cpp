@@ -83,6 +83,11 @@ Result compare(const Mesh& reference, const Mesh& distorted, const Options& o) {
   Result res;
   if (auto w = alignment_warning(reference, distorted); !w.empty()) res.warnings.push_back(w);
 
+  constexpr int kStages = 7;
+  auto stage = [&](const char* name, int index) {
+    if (o.progress) o.progress(name, index, kStages);
+  };
+  stage("connectivity", 0);
   auto t = Clock::now();
   const Adjacency ref_adj = build_adjacency(reference);
   const Adjacency dist_adj = build_adjacency(distorted);
@@ -94,9 +99,11 @@ Result compare(const Mesh& reference, const Mesh& distorted, const Options& o) {
   // Eq. 1 on both meshes, with the radius of the reference (Sec. 3.2).
   res.radius = o.radius_ratio * box_diagonal(reference, o.box);
   const CurvatureOptions co{o.compensate_borders};
+  stage("curvature of the reference", 1);
   t = Clock::now();
   const CurvatureField ref_field = curvature_tensors(reference, ref_adj, res.radius, co);
   res.seconds.curvature_reference = since(t);
+  stage("curvature of the distorted mesh", 2);
   t = Clock::now();
   const CurvatureField dist_field = curvature_tensors(distorted, dist_adj, res.radius, co);
   res.seconds.curvature_distorted = since(t);
@@ -114,6 +121,7 @@ Result compare(const Mesh& reference, const Mesh& distorted, const Options& o) {
   res.mean_ball_vertices = ballsum / static_cast<double>(nused);
 
   // Sec. 3.3: masking weights on the reference.
+  stage("roughness", 3);
   t = Clock::now();
   RoughnessOptions ro;
   ro.epsilon = res.epsilon;
@@ -126,6 +134,7 @@ Result compare(const Mesh& reference, const Mesh& distorted, const Options& o) {
   res.seconds.roughness = since(t);
 
   // Sec. 3.1: projection of the reference vertices onto the distorted surface.
+  stage("matching", 4);
   t = Clock::now();
   std::vector<SurfacePoint> matches;
   {
@@ -141,6 +150,7 @@ Result compare(const Mesh& reference, const Mesh& distorted, const Options& o) {
 
   // Sec. 4.1: vertices that a self-comparison already projects onto another component.
   if (o.fix_components) {
+    stage("touching components", 5);
     t = Clock::now();
     const SurfaceIndex self(reference);
     const std::vector<SurfacePoint> self_matches = project_points(self, reference.points, used, 0.0);
@@ -153,6 +163,7 @@ Result compare(const Mesh& reference, const Mesh& distorted, const Options& o) {
   }
 
   // Eq. 6 and 7.
+  stage("pooling", 6);
   t = Clock::now();
   res.tpdm = minkowski_pooling(res.ltpdm, vertex_areas(reference), o.minkowski_p);
   res.score = psychometric_score(res.tpdm, o.score_a, o.score_b);

@@ -2,6 +2,7 @@
 // local tensor distance, roughness weighting, pooling, psychometric score.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct Options {
   double score_b = 11.47;             // eq. 7
   bool fix_components = true;         // Sec. 4.1: median fill of misprojected vertices
   double local_percentile = 95;       // Sec. 4.2: percentile of LTPDM reported as ltpdm_p95
+  // Called as each stage starts (stage index from 0, of `count`); may be empty.
+  std::function<void(const char* stage, int index, int count)> progress;
 };
 
 // Throws tpdm::Error (usage) naming the first option out of its range.

@@ -1,0 +1,272 @@
+// tpdm_bench: wall time of every stage of TPDM, peak memory and throughput on
+// generated meshes of 10k to 4M vertices; the growth of the curvature stage
+// with the ball population; scaling at a fixed population; thread speed-up.
+// Not a test: run it by hand (README, "Benchmark").
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bumpy_torus.hpp"
+#include "tpdm/tpdm.hpp"
+
+using namespace tpdm;
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+template <class F>
+double timed(F&& f) {
+  const auto t = Clock::now();
+  f();
+  return since(t);
+}
+
+// Runs f in a child process; returns its JSON and its peak resident memory.
+json in_child(const std::function<json()>& f) {
+  int fd[2];
+  if (pipe(fd) != 0) return {{"error", "pipe"}};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    std::string out;
+    try {
+      out = f().dump();
+    } catch (const std::exception& e) {
+      out = json{{"error", e.what()}}.dump();
+    }
+    if (write(fd[1], out.data(), out.size()) < 0) _exit(1);
+    close(fd[1]);
+    _exit(0);
+  }
+  close(fd[1]);
+  std::string text;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(fd[0], buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+  close(fd[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  json j = text.empty() ? json{{"error", "child failed"}} : json::parse(text);
+  j["peak_memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  return j;
+}
+
+json stages(const StageSeconds& s) {
+  return {{"adjacency", s.adjacency},     {"curvature_reference", s.curvature_reference},
+          {"curvature_distorted", s.curvature_distorted}, {"roughness", s.roughness},
+          {"matching", s.matching},       {"distance", s.distance},
+          {"components", s.components},   {"pooling", s.pooling}};
+}
+
+// End to end from files, as `tpdm compare REF DIST --map MAP` does it.
+json compare_files(const std::string& ref_path, const std::string& dist_path, const std::string& map_path) {
+  json j;
+  const auto start = Clock::now();
+  Mesh ref, dist;
+  j["read_reference"] = timed([&] { ref = read_mesh(ref_path); });
+  j["read_distorted"] = timed([&] { dist = read_mesh(dist_path); });
+  Result r;
+  j["compare"] = timed([&] { r = compare(ref, dist); });
+  j["write_map"] = timed([&] { write_distance_map(ref, r.ltpdm, 0, r.ltpdm_max, map_path); });
+  j["end_to_end"] = since(start);
+  j["stages"] = stages(r.seconds);
+  j["tpdm"] = r.tpdm;
+  j["mean_ball_vertices"] = r.mean_ball_vertices;
+  j["vertices"] = ref.points.size();
+  return j;
+}
+
+double mean_ball(const Mesh& m, double ratio) {
+  const CurvatureField f = curvature_tensors(m, ratio * box_diagonal(m));
+  double s = 0;
+  for (auto b : f.ball_size) s += b;
+  return s / static_cast<double>(f.size());
+}
+
+// Radius ratio that gives about `target` vertices per ball (population ~ ratio^2).
+double ratio_for(const Mesh& m, double target) {
+  double ratio = 0.005;
+  for (int it = 0; it < 2; ++it) ratio *= std::sqrt(target / mean_ball(m, ratio));
+  return ratio;
+}
+
+std::vector<std::size_t> parse_sizes(const std::string& s) {
+  std::vector<std::size_t> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    double mult = 1;
+    if (!item.empty() && (item.back() == 'k' || item.back() == 'M')) {
+      mult = item.back() == 'k' ? 1e3 : 1e6;
+      item.pop_back();
+    }
+    out.push_back(static_cast<std::size_t>(std::stod(item) * mult));
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string sizes_arg = "10k,100k,1M,4M", json_path, dir = (std::filesystem::temp_directory_path() / "tpdm_bench").string();
+  std::size_t sweep_size = 1000000;
+  std::string scaling_arg = "100k,4M";
+  bool sweep = true, scaling = true, threads_check = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (a == "--sizes") sizes_arg = next();
+    else if (a == "--json") json_path = next();
+    else if (a == "--dir") dir = next();
+    else if (a == "--sweep-size") sweep_size = parse_sizes(next()).at(0);
+    else if (a == "--scaling-sizes") scaling_arg = next();
+    else if (a == "--no-sweep") sweep = false;
+    else if (a == "--no-scaling") scaling = false;
+    else if (a == "--no-threads") threads_check = false;
+    else {
+      std::printf("usage: tpdm_bench [--sizes 10k,100k,1M,4M] [--json OUT] [--dir TMP] [--sweep-size 1M]\n"
+                  "                  [--scaling-sizes 100k,4M] [--no-sweep] [--no-scaling] [--no-threads]\n");
+      return a == "--help" ? 0 : 2;
+    }
+  }
+  std::filesystem::create_directories(dir);
+  const int threads = thread_count();
+  json report = {{"threads", threads}, {"sizes", json::array()}};
+  std::printf("tpdm_bench: %d threads, files in %s\n\n", threads, dir.c_str());
+
+  // 1. Every stage, per size, end to end from binary PLY files.
+  std::printf("%9s %6s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %9s %8s\n", "vertices", "ball", "read", "curv_r",
+              "curv_d", "rough", "match", "dist", "comp", "map", "compare", "total", "Mvert/s", "peak_MB");
+  for (std::size_t n : parse_sizes(sizes_arg)) {
+    const std::string ref_path = dir + "/ref.ply", dist_path = dir + "/dist.ply", retri_path = dir + "/retri.ply";
+    json size = {{"requested", n}};
+    {
+      const Mesh ref = bench::bumpy_torus_of_size(n);
+      NoiseOptions noise;
+      noise.amplitude = 0.0002;
+      size["write_ply"] = timed([&] { write_mesh(ref, ref_path); });
+      write_mesh(add_noise(ref, noise), dist_path);
+      write_mesh(bench::bumpy_torus_of_size(n, 1.1, 0.37), retri_path);
+      if (n <= 1000000) {
+        write_mesh(ref, dir + "/ref.obj");
+        write_mesh(ref, dir + "/ref.off");
+        size["read_obj"] = timed([&] { read_mesh(dir + "/ref.obj"); });
+        size["read_off"] = timed([&] { read_mesh(dir + "/ref.off"); });
+      }
+    }
+    json noisy = in_child([&] { return compare_files(ref_path, dist_path, dir + "/map.ply"); });
+    json retri = in_child([&] { return compare_files(ref_path, retri_path, dir + "/map.ply"); });
+    size["noise"] = noisy;
+    size["retriangulated"] = retri;
+    for (const json* j : {&noisy, &retri}) {
+      if (j->contains("error")) {
+        std::printf("%9zu error: %s\n", n, (*j)["error"].get<std::string>().c_str());
+        continue;
+      }
+      const json& s = (*j)["stages"];
+      const double total = (*j)["end_to_end"];
+      std::printf("%9zu %6.1f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %8.3f %8.3f %9.3f %8.0f %s\n",
+                  (*j)["vertices"].get<std::size_t>(), (*j)["mean_ball_vertices"].get<double>(),
+                  (*j)["read_reference"].get<double>() + (*j)["read_distorted"].get<double>(),
+                  s["curvature_reference"].get<double>(), s["curvature_distorted"].get<double>(),
+                  s["roughness"].get<double>(), s["matching"].get<double>(), s["distance"].get<double>(),
+                  s["components"].get<double>(), (*j)["write_map"].get<double>(), (*j)["compare"].get<double>(), total,
+                  (*j)["vertices"].get<double>() / total / 1e6, (*j)["peak_memory_mb"].get<double>(),
+                  j == &noisy ? "noise" : "re-triangulated");
+    }
+    if (size.contains("read_obj"))
+      std::printf("%9s ascii read: OBJ %.3f s, OFF %.3f s; binary PLY write %.3f s\n", "",
+                  size["read_obj"].get<double>(), size["read_off"].get<double>(), size["write_ply"].get<double>());
+    report["sizes"].push_back(size);
+  }
+
+  // 2. Curvature stage against the ball population, at a fixed size.
+  if (sweep) {
+    const Mesh m = bench::bumpy_torus_of_size(sweep_size);
+    std::printf("\ncurvature stage, %zu vertices, against the ball population\n%10s %8s %9s %12s\n", m.points.size(),
+                "ratio", "ball", "seconds", "us/vertex");
+    json rows = json::array();
+    for (double target : {10.0, 30.0, 90.0, 300.0}) {
+      const double ratio = ratio_for(m, target);
+      CurvatureField f;
+      const double s = timed([&] { f = curvature_tensors(m, ratio * box_diagonal(m)); });
+      double ball = 0;
+      for (auto b : f.ball_size) ball += b;
+      ball /= static_cast<double>(f.size());
+      std::printf("%10.5f %8.1f %9.3f %12.3f\n", ratio, ball, s, 1e6 * s / static_cast<double>(m.points.size()));
+      rows.push_back({{"radius_ratio", ratio}, {"ball", ball}, {"seconds", s}});
+    }
+    report["ball_sweep"] = {{"vertices", m.points.size()}, {"rows", rows}};
+  }
+
+  // 3. Time per vertex at a fixed ball population (~90) across sizes.
+  if (scaling) {
+    std::printf("\nfixed ball population (~90 vertices): time per vertex\n%10s %8s %10s %12s %12s\n", "vertices",
+                "ball", "ratio", "curv us/v", "compare us/v");
+    json rows = json::array();
+    for (std::size_t n : parse_sizes(scaling_arg)) {
+      const Mesh ref = bench::bumpy_torus_of_size(n);
+      NoiseOptions noise;
+      noise.amplitude = 0.0002;
+      const Mesh dist = add_noise(ref, noise);
+      Options o;
+      o.radius_ratio = ratio_for(ref, 90);
+      CurvatureField f;
+      const double sc = timed([&] { f = curvature_tensors(ref, o.radius_ratio * box_diagonal(ref)); });
+      Result r;
+      const double st = timed([&] { r = compare(ref, dist, o); });
+      const double nv = static_cast<double>(ref.points.size());
+      std::printf("%10zu %8.1f %10.5f %12.3f %12.3f\n", ref.points.size(), r.mean_ball_vertices, o.radius_ratio,
+                  1e6 * sc / nv, 1e6 * st / nv);
+      rows.push_back({{"vertices", ref.points.size()}, {"ball", r.mean_ball_vertices}, {"radius_ratio", o.radius_ratio},
+                      {"curvature_seconds", sc}, {"compare_seconds", st}});
+    }
+    report["fixed_population"] = rows;
+  }
+
+  // 4. Threads: curvature speed-up and identical results.
+  if (threads_check && threads > 1) {
+    const Mesh ref = bench::bumpy_torus_of_size(sweep_size);
+    NoiseOptions noise;
+    noise.amplitude = 0.0002;
+    const Mesh dist = add_noise(ref, noise);
+    const double radius = 0.005 * box_diagonal(ref);
+    set_thread_count(1);
+    const double one = timed([&] { curvature_tensors(ref, radius); });
+    const Result r1 = compare(ref, dist);
+    set_thread_count(threads);
+    const double many = timed([&] { curvature_tensors(ref, radius); });
+    const Result rn = compare(ref, dist);
+    const bool same = r1.tpdm == rn.tpdm && r1.ltpdm == rn.ltpdm;
+    std::printf("\ncurvature stage, %zu vertices: 1 thread %.3f s, %d threads %.3f s, speed-up %.2fx; "
+                "TPDM %s (%.17g)\n",
+                ref.points.size(), one, threads, many, one / many, same ? "bitwise identical" : "DIFFERS",
+                rn.tpdm);
+    report["threads_check"] = {{"vertices", ref.points.size()}, {"one_thread", one}, {"threads", threads},
+                               {"many_threads", many}, {"identical", same}};
+  }
+
+  if (!json_path.empty()) {
+    std::FILE* f = std::fopen(json_path.c_str(), "w");
+    if (f) {
+      std::fputs(report.dump(2).c_str(), f);
+      std::fclose(f);
+    }
+  }
+  return 0;
+}
