@@ -19,6 +19,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(meshoptimizer REQUIRED)
 
 add_library(tpdm
   src/error.cpp
@@ -42,13 +43,17 @@ add_library(tpdm
   src/compare.cpp
   src/distance_map.cpp
   src/distortion.cpp
+  src/smoothing.cpp
+  src/quantization.cpp
+  src/simplification.cpp
+  src/applications.cpp
   src/parallel.cpp
 )
 target_include_directories(tpdm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(tpdm
   PUBLIC Eigen3::Eigen
-  PRIVATE embree FastFloat::fast_float OpenMP::OpenMP_CXX)
+  PRIVATE embree FastFloat::fast_float OpenMP::OpenMP_CXX meshoptimizer::meshoptimizer)
 target_include_directories(tpdm PRIVATE ${EMBREE_INCLUDE_DIRS})
 target_compile_options(tpdm PRIVATE -Wall -Wextra -Wpedantic)
 

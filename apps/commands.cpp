@@ -227,3 +227,101 @@ int run_demo(const DemoArgs& a, const Common& common) {
 }
 
 }  // namespace tpdm::app
+
+namespace tpdm::app {
+
+// Fails on an output path of unknown format before any work is done.
+void check_output_path(const std::string& path) {
+  try {
+    format_from_path(path);
+  } catch (const Error& e) {
+    throw Error(ErrorCode::usage, e.what());
+  }
+}
+
+int run_degrade(const DegradeArgs& a, const Common& common) {
+  if (a.steps.empty()) throw Error(ErrorCode::usage, "degrade: give at least one of --noise, --taubin, --quantize, --simplify");
+  check_output_path(a.output);
+  Loaded in = load(a.input, common);
+  Mesh m = std::move(in.mesh);
+  for (const DistortionStep& s : a.steps) m = apply(m, s);
+  write_mesh(m, a.output, WriteOptions{!a.ascii});
+  if (!common.quiet)
+    std::fprintf(stderr, "tpdm: wrote %s (%zu vertices, %zu triangles)\n", a.output.c_str(), m.vertex_count(),
+                 m.triangle_count());
+  return 0;
+}
+
+int run_quantization(const QuantizationArgs& a, const Common& common) {
+  validate(a.options.metric);
+  const Loaded in = load(a.mesh, common);
+  const QuantizationStudy st = quantization_study(in.mesh, a.options);
+  auto choice = [](const std::optional<int>& c) { return c ? nlohmann::json(*c) : nlohmann::json(nullptr); };
+  if (!a.csv.empty()) {
+    std::string out = "bits,tpdm,score,ltpdm_p95,local_score,rms_displacement\n";
+    for (const QuantizationRow& r : st.rows) {
+      out += std::to_string(r.bits);
+      for (double x : {r.tpdm, r.score, r.ltpdm_p95, r.local_score, r.rms_displacement}) {
+        out += ',';
+        put(out, x);
+      }
+      out += '\n';
+    }
+    if (a.csv == "-") std::fwrite(out.data(), 1, out.size(), stdout);
+    else {
+      std::FILE* f = std::fopen(a.csv.c_str(), "wb");
+      if (!f || std::fwrite(out.data(), 1, out.size(), f) != out.size() || std::fclose(f) != 0)
+        throw Error(ErrorCode::output, a.csv + ": cannot write");
+    }
+  }
+  if (a.json) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const QuantizationRow& r : st.rows)
+      rows.push_back({{"bits", r.bits}, {"tpdm", r.tpdm}, {"score", r.score}, {"ltpdm_p95", r.ltpdm_p95},
+                      {"local_score", r.local_score}, {"rms_displacement", r.rms_displacement}});
+    nlohmann::json j = {{"mesh", a.mesh},
+                        {"rows", rows},
+                        {"tau", a.options.tau},
+                        {"local_tau", a.options.local_tau},
+                        {"local_scale", a.options.local_scale == LocalScale::fitted ? "fitted" : "raw"},
+                        {"global_choice", choice(st.global_choice)},
+                        {"local_choice", choice(st.local_choice)}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  if (a.csv == "-") return 0;
+  std::printf("%4s %10s %8s %10s %10s %12s\n", "Q", "tpdm", "score", "ltpdm_p95", "local", "rms");
+  for (const QuantizationRow& r : st.rows)
+    std::printf("%4d %10.5f %8.4f %10.5f %10.4f %12.4g\n", r.bits, r.tpdm, r.score, r.ltpdm_p95,
+                a.options.local_scale == LocalScale::fitted ? r.local_score : r.ltpdm_p95, r.rms_displacement);
+  auto say = [](const std::optional<int>& c) { return c ? std::to_string(*c) + " bits per coordinate" : std::string("none in range"); };
+  std::printf("\nglobal threshold (score <= %g): %s\n", a.options.tau, say(st.global_choice).c_str());
+  std::printf("local threshold (%s 95th percentile of LTPDM <= %g): %s\n",
+              a.options.local_scale == LocalScale::fitted ? "fitted" : "raw", a.options.local_tau,
+              say(st.local_choice).c_str());
+  return 0;
+}
+
+int run_calibrate(const CalibrateArgs& a, const Common& common) {
+  validate(a.options.metric);
+  if (!a.out.empty()) check_output_path(a.out);
+  const Loaded in = load(a.reference, common);
+  const CalibrationResult r = calibrate(in.mesh, a.options);
+  if (!a.out.empty()) write_mesh(r.mesh, a.out);
+  if (a.json) {
+    nlohmann::json j = {{"reference", a.reference}, {"target_score", a.options.target_score},
+                        {"strength", r.strength},   {"score", r.score},
+                        {"tpdm", r.tpdm},           {"reached", r.reached},
+                        {"evaluations", r.evaluations}};
+    if (!a.out.empty()) j["out"] = a.out;
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("strength %.6g: score %.4f (target %.4f, tolerance %g), TPDM %.5f, %d evaluations%s\n", r.strength,
+                r.score, a.options.target_score, a.options.tolerance, r.tpdm, r.evaluations,
+                r.reached ? "" : " -- target not reached within the tolerance");
+    if (!a.out.empty()) std::printf("wrote %s\n", a.out.c_str());
+  }
+  return r.reached ? 0 : 5;
+}
+
+}  // namespace tpdm::app

@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "tpdm/applications.hpp"
 #include "tpdm/compare.hpp"
+#include "tpdm/distortion.hpp"
 
 namespace tpdm::app {
 
@@ -41,5 +43,33 @@ int run_demo(const DemoArgs& args, const Common& common);
 
 // Prints the read report's warnings on stderr unless quiet.
 void print_warnings(const std::vector<std::string>& warnings, const Common& common);
+
+}  // namespace tpdm::app
+
+namespace tpdm::app {
+
+struct DegradeArgs {
+  std::string input, output;
+  std::vector<DistortionStep> steps;  // in the order given
+  bool ascii = false;
+};
+
+struct QuantizationArgs {
+  std::string mesh;
+  QuantizationOptions options;
+  std::string csv;   // path, or "-" for stdout
+  bool json = false;
+};
+
+struct CalibrateArgs {
+  std::string reference;
+  CalibrationOptions options;
+  std::string out;
+  bool json = false;
+};
+
+int run_degrade(const DegradeArgs& args, const Common& common);
+int run_quantization(const QuantizationArgs& args, const Common& common);
+int run_calibrate(const CalibrateArgs& args, const Common& common);
 
 }  // namespace tpdm::app

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "tpdm/error.hpp"
+#include "tpdm/distortion.hpp"
 #include "tpdm/parallel.hpp"
 
 using namespace tpdm;
@@ -88,6 +89,68 @@ int main(int argc, char** argv) {
   d->add_flag("--json", demo.json, "print JSON");
   add_common_options(d, common);
 
+  // degrade: distortions applied in the order given; the modifiers apply to all.
+  app::DegradeArgs deg;
+  NoiseOptions noise;
+  TaubinOptions taubin;
+  QuantizeGrid grid = QuantizeGrid::per_axis;
+  double noise_amplitude = 0, simplify_ratio = 1;
+  int taubin_iterations = 0, quantize_bits = 0;
+  std::string region = "all", noise_direction = "normal", noise_scale = "diagonal", quantize_grid = "axis";
+  auto* g = app.add_subcommand("degrade", "apply standard distortions (noise, smoothing, quantization, simplification)");
+  g->add_option("IN", deg.input, "input mesh")->required();
+  g->add_option("OUT", deg.output, "output mesh (.off .obj .ply .stl, by extension)")->required();
+  auto* o_noise = g->add_option("--noise", noise_amplitude, "uniform noise: u * A * d, u in [-1, 1]")->check(CLI::NonNegativeNumber);
+  g->add_option("--noise-direction", noise_direction, "normal, random or xyz")
+      ->check(CLI::IsMember({"normal", "random", "xyz"}))->capture_default_str();
+  g->add_option("--noise-scale", noise_scale, "d: bounding-box diagonal, or mean distance to the centroid")
+      ->check(CLI::IsMember({"diagonal", "centroid"}))->capture_default_str();
+  auto* o_taubin = g->add_option("--taubin", taubin_iterations, "Taubin lambda/mu smoothing iterations")->check(CLI::NonNegativeNumber);
+  g->add_option("--taubin-lambda", taubin.lambda, "Taubin lambda")->capture_default_str();
+  g->add_option("--taubin-mu", taubin.mu, "Taubin mu")->capture_default_str();
+  g->add_option("--region", region, "restrict noise and smoothing: all, smooth or rough half")
+      ->check(CLI::IsMember({"all", "smooth", "rough"}))->capture_default_str();
+  auto* o_quantize = g->add_option("--quantize", quantize_bits, "bits per coordinate")->check(CLI::Range(1, 40));
+  g->add_option("--quantize-grid", quantize_grid, "axis: step per axis extent (MEPP); cube: longest side")
+      ->check(CLI::IsMember({"axis", "cube"}))->capture_default_str();
+  auto* o_simplify = g->add_option("--simplify", simplify_ratio, "keep this ratio of the triangles (quadric error)")
+      ->check(CLI::Range(0.0, 1.0));
+  g->add_option("--seed", noise.seed, "random seed of the noise")->capture_default_str();
+  g->add_flag("--ascii", deg.ascii, "ascii PLY or STL output (default binary)");
+  add_common_options(g, common);
+
+  app::QuantizationArgs qa;
+  std::string local_scale = "fitted";
+  auto* q = app.add_subcommand("quantization", "TPDM against coordinate quantization; the optimum level (Sec. 4.2)");
+  q->add_option("MESH", qa.mesh, "mesh")->required();
+  q->add_option("--min-bits", qa.options.min_bits, "smallest bits per coordinate")->capture_default_str();
+  q->add_option("--max-bits", qa.options.max_bits, "largest bits per coordinate")->capture_default_str();
+  q->add_option("--tau", qa.options.tau, "threshold on the global score")->capture_default_str();
+  q->add_option("--local-tau", qa.options.local_tau, "threshold on the 95th percentile of LTPDM")->capture_default_str();
+  q->add_option("--local-scale", local_scale, "fitted: Phi(a + b p95), as the global score; raw: p95 itself")
+      ->check(CLI::IsMember({"fitted", "raw"}))->capture_default_str();
+  q->add_option("--quantize-grid", quantize_grid, "axis or cube")->check(CLI::IsMember({"axis", "cube"}));
+  q->add_option("--csv", qa.csv, "write the table as CSV (- for standard output)");
+  q->add_flag("--json", qa.json, "print JSON");
+  add_metric_options(q, qa.options.metric);
+  add_common_options(q, common);
+
+  app::CalibrateArgs ca;
+  std::string distortion = "noise";
+  auto* cal = app.add_subcommand("calibrate", "find the distortion strength that gives a target score (Fig. 8)");
+  cal->add_option("REF", ca.reference, "reference mesh")->required();
+  cal->add_option("--distortion", distortion, "noise, taubin, quantize or simplify")
+      ->check(CLI::IsMember({"noise", "taubin", "quantize", "simplify"}))->required();
+  cal->add_option("--target-score", ca.options.target_score, "score to reach, in (0, 1)")->required();
+  cal->add_option("--tolerance", ca.options.tolerance, "accepted |score - target|")->capture_default_str();
+  cal->add_option("--out", ca.out, "write the calibrated mesh");
+  cal->add_option("--region", region, "all, smooth or rough (noise, taubin)")->check(CLI::IsMember({"all", "smooth", "rough"}));
+  cal->add_option("--noise-direction", noise_direction, "normal, random or xyz")->check(CLI::IsMember({"normal", "random", "xyz"}));
+  cal->add_option("--seed", noise.seed, "random seed of the noise");
+  cal->add_flag("--json", ca.json, "print JSON");
+  add_metric_options(cal, ca.options.metric);
+  add_common_options(cal, common);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -96,11 +159,55 @@ int main(int argc, char** argv) {
     return static_cast<int>(ErrorCode::usage);
   }
 
+  auto to_region = [](const std::string& r) { return r == "smooth" ? Region::smooth : r == "rough" ? Region::rough : Region::all; };
+  noise.region = taubin.region = to_region(region);
+  noise.direction = noise_direction == "random" ? NoiseDirection::random
+                    : noise_direction == "xyz"  ? NoiseDirection::xyz
+                                                : NoiseDirection::normal;
+  noise.scale = noise_scale == "centroid" ? NoiseScale::centroid : NoiseScale::diagonal;
+  grid = quantize_grid == "cube" ? QuantizeGrid::cube : QuantizeGrid::per_axis;
+  if (*g) {
+    for (CLI::Option* opt : g->parse_order()) {
+      DistortionStep step{};
+      step.noise = noise;
+      step.taubin = taubin;
+      step.grid = grid;
+      if (opt == o_noise) {
+        step.kind = DistortionStep::Kind::noise;
+        step.noise.amplitude = noise_amplitude;
+      } else if (opt == o_taubin) {
+        step.kind = DistortionStep::Kind::taubin;
+        step.taubin.iterations = taubin_iterations;
+      } else if (opt == o_quantize) {
+        step.kind = DistortionStep::Kind::quantize;
+        step.bits = quantize_bits;
+      } else if (opt == o_simplify) {
+        step.kind = DistortionStep::Kind::simplify;
+        step.ratio = simplify_ratio;
+      } else {
+        continue;
+      }
+      deg.steps.push_back(step);
+    }
+  }
+  qa.options.grid = grid;
+  qa.options.local_scale = local_scale == "raw" ? LocalScale::raw : LocalScale::fitted;
+  ca.options.distortion = distortion == "taubin" ? CalibratedDistortion::taubin
+                          : distortion == "quantize" ? CalibratedDistortion::quantize
+                          : distortion == "simplify" ? CalibratedDistortion::simplify
+                                                     : CalibratedDistortion::noise;
+  ca.options.base.noise = noise;
+  ca.options.base.taubin = taubin;
+  ca.options.base.grid = grid;
+
   try {
     set_thread_count(common.threads);
     if (*c) return app::run_compare(cmp, common);
     if (*k) return app::run_curvature(cur, common);
     if (*d) return app::run_demo(demo, common);
+    if (*g) return app::run_degrade(deg, common);
+    if (*q) return app::run_quantization(qa, common);
+    if (*cal) return app::run_calibrate(ca, common);
   } catch (const Error& e) {
     std::fprintf(stderr, "tpdm: error: %s\n", e.what());
     return static_cast<int>(e.code());

@@ -75,12 +75,29 @@ std::string alignment_warning(const Mesh& reference, const Mesh& distorted) {
   return s.str();
 }
 
-Result compare(const Mesh& reference, const Mesh& distorted, const Options& o) {
+Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options& o) {
   validate(o);
+  // Meshes made in memory (quantization, for one) may hold degenerate
+  // triangles, which read_mesh would have dropped: drop them the same way,
+  // on a copy only when there are any.
+  Mesh ref_clean, dist_clean;
+  std::vector<std::string> cleaning;
+  auto clean = [&cleaning](const Mesh& in, Mesh& copy, const char* which) -> const Mesh& {
+    const std::size_t n = count_degenerate_triangles(in);
+    if (n == 0) return in;
+    copy = in;
+    drop_degenerate_triangles(copy);
+    cleaning.push_back(std::string(which) + " mesh: ignoring " + std::to_string(n) +
+                       " degenerate triangles (repeated vertex or zero area)");
+    return copy;
+  };
+  const Mesh& reference = clean(reference_in, ref_clean, "reference");
+  const Mesh& distorted = clean(distorted_in, dist_clean, "distorted");
   if (reference.triangles.empty() || distorted.triangles.empty())
     throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
   const auto start = Clock::now();
   Result res;
+  res.warnings = cleaning;
   if (auto w = alignment_warning(reference, distorted); !w.empty()) res.warnings.push_back(w);
 
   constexpr int kStages = 7;

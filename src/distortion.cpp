@@ -122,3 +122,17 @@ Mesh add_noise(const Mesh& mesh, const NoiseOptions& o) {
 }
 
 }  // namespace tpdm
+
+namespace tpdm {
+
+Mesh apply(const Mesh& mesh, const DistortionStep& step) {
+  switch (step.kind) {
+    case DistortionStep::Kind::noise: return add_noise(mesh, step.noise);
+    case DistortionStep::Kind::taubin: return taubin_smooth(mesh, step.taubin);
+    case DistortionStep::Kind::quantize: return quantize(mesh, step.bits, step.grid);
+    case DistortionStep::Kind::simplify: return simplify(mesh, step.ratio);
+  }
+  return mesh;
+}
+
+}  // namespace tpdm

@@ -50,6 +50,26 @@ double closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, co
     bary = {0, 1 - w, w};
     return (p - (b + w * (c - b))).squaredNorm();
   }
+  if (!(va + vb + vc > 0)) {  // degenerate triangle: the closest of its edges
+    std::array<double, 3> best{1, 0, 0};
+    double d2 = ap.squaredNorm();
+    const Vec3* v[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p0 = *v[k];
+      const Vec3 e = *v[(k + 1) % 3] - p0;
+      const double len2 = e.squaredNorm();
+      const double t = len2 > 0 ? std::clamp((p - p0).dot(e) / len2, 0.0, 1.0) : 0.0;
+      const double dk = (p - (p0 + t * e)).squaredNorm();
+      if (dk < d2) {
+        d2 = dk;
+        best = {0, 0, 0};
+        best[k] = 1 - t;
+        best[(k + 1) % 3] = t;
+      }
+    }
+    bary = best;
+    return d2;
+  }
   const double denom = 1.0 / (va + vb + vc);
   const double v = vb * denom, w = vc * denom;
   bary = {1 - v - w, v, w};

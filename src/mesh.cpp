@@ -1,6 +1,7 @@
 #include "tpdm/mesh.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <limits>
 
 namespace tpdm {
@@ -57,6 +58,30 @@ std::vector<std::uint8_t> referenced_vertices(const Mesh& mesh) {
   for (const Triangle& t : mesh.triangles)
     for (Index v : t) used[v] = 1;
   return used;
+}
+
+bool is_degenerate(const Mesh& mesh, const Triangle& t) {
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+  const Vec3& a = mesh.points[t[0]];
+  const Vec3& b = mesh.points[t[1]];
+  const Vec3& c = mesh.points[t[2]];
+  const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  return !((b - a).cross(c - a).norm() > 1e-12 * longest);
+}
+
+std::size_t drop_degenerate_triangles(Mesh& mesh) {
+  std::size_t kept = 0;
+  for (const Triangle& t : mesh.triangles)
+    if (!is_degenerate(mesh, t)) mesh.triangles[kept++] = t;
+  const std::size_t dropped = mesh.triangles.size() - kept;
+  mesh.triangles.resize(kept);
+  return dropped;
+}
+
+std::size_t count_degenerate_triangles(const Mesh& mesh) {
+  std::size_t n = 0;
+  for (const Triangle& t : mesh.triangles) n += is_degenerate(mesh, t);
+  return n;
 }
 
 std::vector<double> triangle_areas(const Mesh& mesh) {

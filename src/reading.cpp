@@ -57,25 +57,7 @@ Mesh MeshBuilder::finish(ReadReport* report) {
   for (std::size_t v = 0; v < mesh_.points.size(); ++v)
     if (mesh_.points[v].cwiseAbs().maxCoeff() > kMaxCoordinate)
       throw_input_error(name_, 0, "vertex " + std::to_string(v) + ": coordinate out of range (larger than 1e150)");
-  // Repeated index, or zero area relative to the longest edge squared.
-  std::size_t dropped = 0;
-  std::size_t kept = 0;
-  for (const Triangle& t : mesh_.triangles) {
-    bool degenerate = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
-    if (!degenerate) {
-      const Vec3& a = mesh_.points[t[0]];
-      const Vec3& b = mesh_.points[t[1]];
-      const Vec3& c = mesh_.points[t[2]];
-      const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-      degenerate = !((b - a).cross(c - a).norm() > 1e-12 * longest);
-    }
-    if (degenerate) {
-      ++dropped;
-    } else {
-      mesh_.triangles[kept++] = t;
-    }
-  }
-  mesh_.triangles.resize(kept);
+  const std::size_t dropped = drop_degenerate_triangles(mesh_);
   if (mesh_.triangles.empty())
     throw_input_error(name_, 0, "empty mesh: all " + std::to_string(dropped) + " faces are degenerate");
 

@@ -115,3 +115,37 @@ TEST(Command, DemoShowsMasking) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_GT(j["smooth"]["tpdm"].get<double>(), j["rough"]["tpdm"].get<double>());
 }
+
+TEST(Command, DegradeAppliesTheChainInOrderAndIsReproducible) {
+  test::TempDir dir;
+  const std::string a = dir.file("a.ply"), b = dir.file("b.ply");
+  ASSERT_EQ(run("degrade " + kBimba + " " + a + " --noise 0.002 --seed 5 --quantize 10", dir).code, 0);
+  ASSERT_EQ(run("degrade " + kBimba + " " + b + " --noise 0.002 --seed 5 --quantize 10", dir).code, 0);
+  EXPECT_EQ(test::read_bytes(a), test::read_bytes(b));
+  // Quantize then noise is another mesh than noise then quantize.
+  ASSERT_EQ(run("degrade " + kBimba + " " + b + " --quantize 10 --noise 0.002 --seed 5", dir).code, 0);
+  EXPECT_NE(test::read_bytes(a), test::read_bytes(b));
+  const Mesh s = read_mesh(a);
+  EXPECT_EQ(s.points.size(), 8857u);
+  ASSERT_EQ(run("degrade " + kBimba + " " + dir.file("s.obj") + " --simplify 0.25", dir).code, 0);
+  EXPECT_NEAR(static_cast<double>(read_mesh(dir.file("s.obj")).triangles.size()), 0.25 * 17710, 0.02 * 17710);
+  EXPECT_EQ(run("degrade " + kBimba + " " + dir.file("x.ply"), dir).code, 2);
+  EXPECT_EQ(run("degrade " + kBimba + " " + dir.file("x.xyz") + " --noise 0.1", dir).code, 2);
+  EXPECT_EQ(run("degrade " + kBimba + " " + dir.file("x.ply") + " --simplify 3", dir).code, 2);
+  EXPECT_EQ(run("degrade " + kBimba + " " + dir.file("x.ply") + " --region bumpy --noise 0.1", dir).code, 2);
+}
+
+TEST(Command, QuantizationAndCalibrateJson) {
+  test::TempDir dir;
+  const Outcome q = run("quantization " + kBimba + " --min-bits 9 --max-bits 12 --json", dir);
+  ASSERT_EQ(q.code, 0) << q.err;
+  const auto j = nlohmann::json::parse(q.out);
+  EXPECT_EQ(j["rows"].size(), 4u);
+  EXPECT_EQ(j["global_choice"], 11);
+  const std::string out = dir.file("cal.ply");
+  const Outcome c = run("calibrate " + kBimba + " --distortion noise --target-score 0.5 --out " + out + " --json", dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  const auto k = nlohmann::json::parse(c.out);
+  EXPECT_NEAR(k["score"].get<double>(), 0.5, 0.01);
+  EXPECT_EQ(read_mesh(out).points.size(), 8857u);
+}

@@ -180,6 +180,18 @@ TEST(Metric, TouchingComponentIsRepairedByTheSelfComparison) {
   EXPECT_EQ(fixed.tpdm, 0.0);
 }
 
+TEST(Metric, DegenerateTrianglesMadeInMemoryAreIgnoredWithAWarning) {
+  // Coarse quantization collapses triangles; compare() drops them as read_mesh does.
+  Mesh collapsed = bimba();
+  collapsed.points[collapsed.triangles[0][1]] = collapsed.points[collapsed.triangles[0][0]];
+  const Result r = compare(bimba(), collapsed);
+  EXPECT_TRUE(std::isfinite(r.tpdm));
+  EXPECT_GT(r.tpdm, 0.0);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("degenerate"), std::string::npos);
+  for (double x : r.ltpdm) ASSERT_TRUE(std::isfinite(x));
+}
+
 TEST(Metric, ScoreIsTheLowerTailOfEquationSeven) {
   EXPECT_NEAR(psychometric_score(0.0), 0.12714, 1e-5);
   EXPECT_NEAR(psychometric_score(1.14 / 11.47), 0.5, 1e-12);

@@ -1,6 +1,7 @@
-// Distortions used to test the metric and in the demo: uniform noise, on the
-// whole mesh or restricted to its smooth or rough half (paper Fig. 1; the
-// masking database is made this way).
+// The standard distortions of the subjective databases: uniform noise and
+// Taubin smoothing, on the whole mesh or restricted to its smooth or rough
+// half (paper Fig. 1; the masking database is made this way), coordinate
+// quantization, and quadric-error simplification.
 #pragma once
 
 #include <cstdint>
@@ -38,6 +39,40 @@ std::vector<std::uint8_t> select_region(const Mesh& mesh, Region region, double 
 // Moves every selected vertex; reproducible for a given seed, whatever the
 // thread count or the order of evaluation.
 Mesh add_noise(const Mesh& mesh, const NoiseOptions& options);
+
+// Taubin lambda/mu smoothing with the umbrella (uniform) Laplacian: each
+// iteration moves every selected vertex by lambda * L, then by mu * L.
+struct TaubinOptions {
+  int iterations = 10;
+  double lambda = 0.5;
+  double mu = -0.53;
+  Region region = Region::all;
+};
+Mesh taubin_smooth(const Mesh& mesh, const TaubinOptions& options);
+
+// Quantization to `bits` bits per coordinate. per_axis: on each axis the
+// step is that axis's bounding-box extent / 2^bits (MEPP's convention);
+// cube: one step, the longest side / 2^bits, for all axes (mesh codecs).
+// Every coordinate is rounded to the nearest level.
+enum class QuantizeGrid { per_axis, cube };
+Mesh quantize(const Mesh& mesh, int bits, QuantizeGrid grid = QuantizeGrid::per_axis);
+
+// Keeps about `ratio` of the triangles with meshoptimizer's quadric-error
+// edge-collapse simplifier; the result has a new connectivity and no
+// unreferenced vertices. The simplifier may stop short of the target where
+// collapses would break the topology.
+Mesh simplify(const Mesh& mesh, double ratio);
+
+// One distortion of a `tpdm degrade` chain.
+struct DistortionStep {
+  enum class Kind { noise, taubin, quantize, simplify } kind;
+  NoiseOptions noise;
+  TaubinOptions taubin;
+  int bits = 12;
+  QuantizeGrid grid = QuantizeGrid::per_axis;
+  double ratio = 0.5;
+};
+Mesh apply(const Mesh& mesh, const DistortionStep& step);
 
 // Uniform double in [0, 1) from (seed, stream, index): a counter-based
 // generator (splitmix64), independent of evaluation order.

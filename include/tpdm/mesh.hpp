@@ -45,6 +45,15 @@ double box_diagonal(const Mesh& mesh, BoxKind kind = BoxKind::principal);
 // referenced[v] != 0 when some triangle uses vertex v.
 std::vector<std::uint8_t> referenced_vertices(const Mesh& mesh);
 
+// A triangle with a repeated vertex, or whose area is below 1e-12 times its
+// longest edge squared: it has no normal, hence no dihedral angle.
+bool is_degenerate(const Mesh& mesh, const Triangle& t);
+
+// Removes the degenerate triangles (vertices stay, so indices keep their
+// meaning); returns how many were removed.
+std::size_t drop_degenerate_triangles(Mesh& mesh);
+std::size_t count_degenerate_triangles(const Mesh& mesh);
+
 // Area of each triangle.
 std::vector<double> triangle_areas(const Mesh& mesh);
 
