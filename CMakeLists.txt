@@ -47,6 +47,9 @@ add_library(tpdm
   src/quantization.cpp
   src/simplification.cpp
   src/applications.cpp
+  src/surface_distance.cpp
+  src/validation.cpp
+  src/evaluation.cpp
   src/parallel.cpp
 )
 target_include_directories(tpdm PUBLIC

@@ -3,7 +3,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <functional>
+#include <algorithm>
 #include <charconv>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -94,9 +97,41 @@ void print_warnings(const std::vector<std::string>& warnings, const Common& comm
   for (const std::string& w : warnings) std::fprintf(stderr, "tpdm: warning: %s\n", w.c_str());
 }
 
+nlohmann::json distance_json(const SurfaceDistance& d) {
+  auto one = [&](const OneSidedDistance& o) {
+    return nlohmann::json{{"hausdorff", o.hausdorff}, {"rms", o.rms}, {"mean", o.mean}, {"samples", o.samples}};
+  };
+  return {{"reference_to_distorted", one(d.ab)},
+          {"distorted_to_reference", one(d.ba)},
+          {"hausdorff", d.hausdorff},
+          {"hausdorff_relative", d.hausdorff / d.diagonal},
+          {"rms", d.rms},
+          {"rms_relative", d.rms / d.diagonal},
+          {"mrms", d.mrms},
+          {"mrms_relative", d.mrms / d.diagonal},
+          {"diagonal", d.diagonal}};
+}
+
 int run_compare(const CompareArgs& a, const Common& common) {
+  const std::vector<MetricKind> metrics = parse_metrics(a.metrics);
+  auto wants = [&](MetricKind m) { return std::find(metrics.begin(), metrics.end(), m) != metrics.end(); };
   const Loaded ref = load(a.reference, common);
   const Loaded dist = load(a.distorted, common);
+  std::optional<SurfaceDistance> geometric;
+  if (wants(MetricKind::hausdorff) || wants(MetricKind::rms)) geometric = surface_distance(ref.mesh, dist.mesh, a.sampling);
+  if (!wants(MetricKind::tpdm)) {
+    if (a.json) {
+      nlohmann::json j = {{"reference", mesh_json(a.reference, ref.mesh)}, {"distorted", mesh_json(a.distorted, dist.mesh)}};
+      j["distances"] = distance_json(*geometric);
+      std::printf("%s\n", j.dump(2).c_str());
+    } else {
+      std::printf("Hausdorff %.6g (%.4g of the diagonal), one-sided %.6g / %.6g\n", geometric->hausdorff,
+                  geometric->hausdorff / geometric->diagonal, geometric->ab.hausdorff, geometric->ba.hausdorff);
+      std::printf("RMS       %.6g (%.4g of the diagonal), MRMS %.6g, one-sided %.6g / %.6g\n", geometric->rms,
+                  geometric->rms / geometric->diagonal, geometric->mrms, geometric->ab.rms, geometric->ba.rms);
+    }
+    return 0;
+  }
   Result r;
   {
     ProgressLine progress(common);
@@ -127,6 +162,7 @@ int run_compare(const CompareArgs& a, const Common& common) {
                         {"options", options_json(a.options)},
                         {"warnings", r.warnings}};
     if (!a.map.empty()) j["map"] = a.map;
+    if (geometric) j["distances"] = distance_json(*geometric);
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
@@ -142,6 +178,12 @@ int run_compare(const CompareArgs& a, const Common& common) {
               r.mean_ball_vertices);
   if (r.misprojected) std::printf("repaired %zu vertices that project onto another component\n", r.misprojected);
   if (!a.map.empty()) std::printf("map     %s\n", a.map.c_str());
+  if (geometric) {
+    std::printf("Hausdorff %.6g (%.4g of the diagonal), one-sided %.6g / %.6g\n", geometric->hausdorff,
+                geometric->hausdorff / geometric->diagonal, geometric->ab.hausdorff, geometric->ba.hausdorff);
+    std::printf("RMS       %.6g (%.4g of the diagonal), MRMS %.6g, one-sided %.6g / %.6g\n", geometric->rms,
+                geometric->rms / geometric->diagonal, geometric->mrms, geometric->ab.rms, geometric->ba.rms);
+  }
   std::printf("time    %.3f s\n", r.total_seconds);
   return 0;
 }
@@ -322,6 +364,85 @@ int run_calibrate(const CalibrateArgs& a, const Common& common) {
     if (!a.out.empty()) std::printf("wrote %s\n", a.out.c_str());
   }
   return r.reached ? 0 : 5;
+}
+
+}  // namespace tpdm::app
+
+namespace tpdm::app {
+
+int run_eval(const EvalArgs& a, const Common& common) {
+  validate(a.options);
+  EvaluationOptions eo;
+  eo.metrics = parse_metrics(a.metrics);
+  eo.metric = a.options;
+  eo.sampling = a.sampling;
+  const std::vector<ManifestRow> rows = read_manifest(a.manifest);
+  const std::vector<EvaluatedRow> done = evaluate_manifest(rows, eo, [&](std::size_t i, std::size_t n, const ManifestRow& r) {
+    if (!common.quiet) std::fprintf(stderr, "tpdm eval: [%zu/%zu] %s %s\n", i + 1, n, r.model.c_str(), r.distorted.c_str());
+  });
+  for (const EvaluatedRow& r : done)
+    if (!r.error.empty() && !common.quiet)
+      std::fprintf(stderr, "tpdm: warning: %s:%zu: row skipped: %s\n", a.manifest.c_str(), r.row.line, r.error.c_str());
+  const CorrelationTable t = correlation_table(done, eo.metrics, a.fit, a.overall, a.options);
+  if (!a.csv.empty()) {
+    std::string out = "model,reference,distorted,mos";
+    for (MetricKind m : eo.metrics) out += std::string(",") + metric_name(m);
+    out += ",status\n";
+    for (const EvaluatedRow& r : done) {
+      out += r.row.model + "," + r.row.reference + "," + r.row.distorted + ",";
+      put(out, r.row.mos);
+      for (MetricKind m : eo.metrics) {
+        out += ',';
+        if (r.error.empty()) put(out, r.value.at(m));
+      }
+      out += r.error.empty() ? ",ok\n" : ",skipped\n";
+    }
+    if (a.csv == "-") std::fwrite(out.data(), 1, out.size(), stdout);
+    else {
+      std::FILE* f = std::fopen(a.csv.c_str(), "wb");
+      if (!f || std::fwrite(out.data(), 1, out.size(), f) != out.size() || std::fclose(f) != 0)
+        throw Error(ErrorCode::output, a.csv + ": cannot write");
+    }
+  }
+  if (a.json) {
+    nlohmann::json jrows = nlohmann::json::array();
+    for (const EvaluatedRow& r : done) {
+      nlohmann::json jr = {{"model", r.row.model}, {"reference", r.row.reference}, {"distorted", r.row.distorted},
+                           {"mos", r.row.mos}, {"line", r.row.line}};
+      if (!r.error.empty()) jr["error"] = r.error;
+      for (const auto& [m, v] : r.value) jr[metric_name(m)] = v;
+      jrows.push_back(jr);
+    }
+    auto cell = [](const Correlation& c) { return nlohmann::json{{"plcc", c.plcc}, {"srocc", c.srocc}, {"n", c.n}}; };
+    nlohmann::json table = nlohmann::json::object();
+    for (std::size_t k = 0; k < t.models.size(); ++k)
+      for (std::size_t mi = 0; mi < t.metrics.size(); ++mi) table[t.models[k]][metric_name(t.metrics[mi])] = cell(t.cells[k][mi]);
+    for (std::size_t mi = 0; mi < t.metrics.size(); ++mi) table["all models"][metric_name(t.metrics[mi])] = cell(t.overall[mi]);
+    nlohmann::json fits = nlohmann::json::object();
+    for (std::size_t mi = 0; mi < t.metrics.size(); ++mi)
+      if (t.fits[mi]) fits[metric_name(t.metrics[mi])] = {{"a", t.fits[mi]->a}, {"b", t.fits[mi]->b}, {"residual", t.fits[mi]->residual}};
+    nlohmann::json j = {{"manifest", a.manifest}, {"rows", jrows}, {"table", table}, {"fits", fits},
+                        {"skipped", t.skipped}, {"evaluated", done.size() - t.skipped}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  if (a.csv == "-") return 0;
+  std::printf("%-16s %5s", "model", "n");
+  for (MetricKind m : t.metrics) std::printf(" | %9s r_p    r_s", metric_name(m));
+  std::printf("\n");
+  auto line = [&](const std::string& name, const std::vector<Correlation>& cells) {
+    std::printf("%-16s %5zu", name.c_str(), cells.empty() ? std::size_t{0} : cells[0].n);
+    for (const Correlation& c : cells) std::printf(" | %9s %5.1f  %5.1f", "", 100 * c.plcc, 100 * c.srocc);
+    std::printf("\n");
+  };
+  for (std::size_t k = 0; k < t.models.size(); ++k) line(t.models[k], t.cells[k]);
+  line(a.overall == Overall::pooled ? "all models" : "all (per model)", t.overall);
+  for (std::size_t mi = 0; mi < t.metrics.size(); ++mi)
+    if (t.fits[mi])
+      std::printf("fit %s: a = %.4g, b = %.4g, residual %.4g\n", metric_name(t.metrics[mi]), t.fits[mi]->a, t.fits[mi]->b,
+                  t.fits[mi]->residual);
+  std::printf("%zu rows evaluated, %zu skipped\n", done.size() - t.skipped, t.skipped);
+  return 0;
 }
 
 }  // namespace tpdm::app

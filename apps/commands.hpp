@@ -8,6 +8,7 @@
 #include "tpdm/applications.hpp"
 #include "tpdm/compare.hpp"
 #include "tpdm/distortion.hpp"
+#include "tpdm/evaluation.hpp"
 
 namespace tpdm::app {
 
@@ -18,6 +19,8 @@ struct Common {
 
 struct CompareArgs {
   std::string reference, distorted;
+  std::string metrics = "tpdm";
+  SamplingOptions sampling;
   bool json = false;
   std::string map;
   std::vector<double> map_range;  // empty or {lo, hi}
@@ -71,5 +74,22 @@ struct CalibrateArgs {
 int run_degrade(const DegradeArgs& args, const Common& common);
 int run_quantization(const QuantizationArgs& args, const Common& common);
 int run_calibrate(const CalibrateArgs& args, const Common& common);
+
+}  // namespace tpdm::app
+
+namespace tpdm::app {
+
+struct EvalArgs {
+  std::string manifest;
+  std::string metrics = "tpdm";
+  FitMode fit = FitMode::fitted;
+  Overall overall = Overall::pooled;
+  std::string csv;
+  bool json = false;
+  Options options;
+  SamplingOptions sampling;
+};
+
+int run_eval(const EvalArgs& args, const Common& common);
 
 }  // namespace tpdm::app

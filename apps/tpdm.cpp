@@ -71,6 +71,9 @@ int main(int argc, char** argv) {
   c->add_option("--map", cmp.map, "write the LTPDM map on the reference as PLY (quality + colours)");
   c->add_option("--map-range", cmp.map_range, "LTPDM values for the ends of the colour ramp (default 0 to max)")
       ->expected(2);
+  c->add_option("--metrics", cmp.metrics, "any of tpdm,hausdorff,rms")->capture_default_str();
+  c->add_option("--samples-per-face", cmp.sampling.samples_per_face, "Hausdorff/RMS: points per triangle besides the vertices")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   add_metric_options(c, cmp.options);
   add_common_options(c, common);
 
@@ -151,6 +154,22 @@ int main(int argc, char** argv) {
   add_metric_options(cal, ca.options.metric);
   add_common_options(cal, common);
 
+  app::EvalArgs ev;
+  std::string fit_mode = "fitted", overall_mode = "pooled";
+  auto* e = app.add_subcommand("eval", "correlation of metrics with subjective scores over a manifest (Tables 2 to 5)");
+  e->add_option("MANIFEST", ev.manifest, "CSV with columns model,reference,distorted,mos (paths relative to it)")->required();
+  e->add_option("--metrics", ev.metrics, "any of tpdm,hausdorff,rms")->capture_default_str();
+  e->add_option("--fit", fit_mode, "fitted (per database), paper (a = -1.14, b = 11.47 for TPDM) or none")
+      ->check(CLI::IsMember({"fitted", "paper", "none"}))->capture_default_str();
+  e->add_option("--overall", overall_mode, "pooled over all rows, or per-model-average")
+      ->check(CLI::IsMember({"pooled", "per-model-average"}))->capture_default_str();
+  e->add_option("--csv", ev.csv, "write the per-row values as CSV (- for standard output)");
+  e->add_flag("--json", ev.json, "print the rows and the table as JSON");
+  e->add_option("--samples-per-face", ev.sampling.samples_per_face, "Hausdorff/RMS: points per triangle")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  add_metric_options(e, ev.options);
+  add_common_options(e, common);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -191,6 +210,8 @@ int main(int argc, char** argv) {
     }
   }
   qa.options.grid = grid;
+  ev.fit = fit_mode == "paper" ? FitMode::paper : fit_mode == "none" ? FitMode::none : FitMode::fitted;
+  ev.overall = overall_mode == "per-model-average" ? Overall::per_model_average : Overall::pooled;
   qa.options.local_scale = local_scale == "raw" ? LocalScale::raw : LocalScale::fitted;
   ca.options.distortion = distortion == "taubin" ? CalibratedDistortion::taubin
                           : distortion == "quantize" ? CalibratedDistortion::quantize
@@ -208,6 +229,7 @@ int main(int argc, char** argv) {
     if (*g) return app::run_degrade(deg, common);
     if (*q) return app::run_quantization(qa, common);
     if (*cal) return app::run_calibrate(ca, common);
+    if (*e) return app::run_eval(ev, common);
   } catch (const Error& e) {
     std::fprintf(stderr, "tpdm: error: %s\n", e.what());
     return static_cast<int>(e.code());

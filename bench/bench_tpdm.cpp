@@ -91,11 +91,17 @@ json compare_files(const std::string& ref_path, const std::string& dist_path, co
   return j;
 }
 
+// Mean ball population, from 2000 vertices spread over the mesh.
 double mean_ball(const Mesh& m, double ratio) {
-  const CurvatureField f = curvature_tensors(m, ratio * box_diagonal(m));
-  double s = 0;
-  for (auto b : f.ball_size) s += b;
-  return s / static_cast<double>(f.size());
+  const Adjacency adj = build_adjacency(m);
+  const BallData data = ball_data(m, adj);
+  BallWorkspace ws;
+  ws.stamp.assign(m.points.size(), 0);
+  const std::size_t step = std::max<std::size_t>(1, m.points.size() / 2000);
+  double s = 0, n = 0;
+  for (std::size_t v = 0; v < m.points.size(); v += step, ++n)
+    s += static_cast<double>(curvature_tensor_at(m, adj, data, static_cast<Index>(v), ratio * box_diagonal(m), ws).vertices);
+  return s / n;
 }
 
 // Radius ratio that gives about `target` vertices per ball (population ~ ratio^2).
@@ -125,7 +131,7 @@ std::vector<std::size_t> parse_sizes(const std::string& s) {
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured
   std::string sizes_arg = "10k,100k,1M,4M", json_path, dir = (std::filesystem::temp_directory_path() / "tpdm_bench").string();
-  std::size_t sweep_size = 1000000;
+  std::size_t sweep_size = 1000000, retri_max = 1000000;
   std::string scaling_arg = "100k,4M";
   bool sweep = true, scaling = true, threads_check = true;
   for (int i = 1; i < argc; ++i) {
@@ -135,12 +141,14 @@ int main(int argc, char** argv) {
     else if (a == "--json") json_path = next();
     else if (a == "--dir") dir = next();
     else if (a == "--sweep-size") sweep_size = parse_sizes(next()).at(0);
+    else if (a == "--retriangulated-max") retri_max = parse_sizes(next()).at(0);
     else if (a == "--scaling-sizes") scaling_arg = next();
     else if (a == "--no-sweep") sweep = false;
     else if (a == "--no-scaling") scaling = false;
     else if (a == "--no-threads") threads_check = false;
     else {
       std::printf("usage: tpdm_bench [--sizes 10k,100k,1M,4M] [--json OUT] [--dir TMP] [--sweep-size 1M]\n"
+                  "                  [--retriangulated-max 1M] (largest size also compared re-triangulated)\n"
                   "                  [--scaling-sizes 100k,4M] [--no-sweep] [--no-scaling] [--no-threads]\n");
       return a == "--help" ? 0 : 2;
     }
@@ -171,10 +179,12 @@ int main(int argc, char** argv) {
       }
     }
     json noisy = in_child([&] { return compare_files(ref_path, dist_path, dir + "/map.ply"); });
-    json retri = in_child([&] { return compare_files(ref_path, retri_path, dir + "/map.ply"); });
+    json retri = n <= retri_max ? in_child([&] { return compare_files(ref_path, retri_path, dir + "/map.ply"); })
+                                : json{{"skipped", true}};
     size["noise"] = noisy;
     size["retriangulated"] = retri;
     for (const json* j : {&noisy, &retri}) {
+      if (j->contains("skipped")) continue;
       if (j->contains("error")) {
         std::printf("%9zu error: %s\n", n, (*j)["error"].get<std::string>().c_str());
         continue;

@@ -10,6 +10,7 @@ add_executable(tpdm_tests
   test_metric.cpp
   test_command.cpp
   test_distortion.cpp
+  test_validation.cpp
 )
 target_link_libraries(tpdm_tests PRIVATE tpdm GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(tpdm_tests PRIVATE

@@ -149,3 +149,34 @@ TEST(Command, QuantizationAndCalibrateJson) {
   EXPECT_NEAR(k["score"].get<double>(), 0.5, 0.01);
   EXPECT_EQ(read_mesh(out).points.size(), 8857u);
 }
+
+TEST(Command, CompareWithGeometricMetricsAndEvalOnASyntheticManifest) {
+  test::TempDir dir;
+  const Mesh ref = read_mesh(kBimba);
+  write_mesh(ref, dir.file("ref.ply"));
+  // SYNTHETIC scores: the noise amplitude, not human data.
+  std::string manifest = "model,reference,distorted,mos\n";
+  for (int k = 1; k <= 3; ++k) {
+    NoiseOptions o;
+    o.amplitude = 0.001 * k;
+    write_mesh(add_noise(ref, o), dir.file("d" + std::to_string(k) + ".ply"));
+    manifest += "bimba,ref.ply,d" + std::to_string(k) + ".ply," + std::to_string(k) + "\n";
+  }
+  manifest += "bimba,ref.ply,absent.ply,4\n";
+  const Outcome c = run("compare --json --metrics tpdm,hausdorff,rms " + dir.file("ref.ply") + " " + dir.file("d1.ply"), dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  const auto j = nlohmann::json::parse(c.out);
+  EXPECT_GT(j["distances"]["hausdorff"].get<double>(), 0.0);
+  EXPECT_GE(j["distances"]["mrms"].get<double>(), j["distances"]["reference_to_distorted"]["rms"].get<double>());
+  EXPECT_EQ(run("compare --metrics tpdm,volume " + dir.file("ref.ply") + " " + dir.file("d1.ply"), dir).code, 2);
+
+  const std::string path = dir.write("synthetic.csv", manifest);
+  const Outcome e = run("eval " + path + " --metrics tpdm,rms --json", dir);
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto k = nlohmann::json::parse(e.out);
+  EXPECT_EQ(k["evaluated"], 3);
+  EXPECT_EQ(k["skipped"], 1);
+  EXPECT_DOUBLE_EQ(k["table"]["bimba"]["tpdm"]["srocc"].get<double>(), 1.0);
+  EXPECT_NE(e.err.find(":5: row skipped"), std::string::npos) << e.err;
+  EXPECT_EQ(run("eval " + dir.file("none.csv"), dir).code, 3);
+}
