@@ -60,6 +60,17 @@ nlohmann::json stages_json(const StageSeconds& s) {
           {"components", s.components},   {"pooling", s.pooling}};
 }
 
+// Writes text to `path`, or to standard output for "-"; tpdm::Error (output) on failure.
+void write_text(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return;
+  }
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  const bool ok = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if ((f && std::fclose(f) != 0) || !ok) throw Error(ErrorCode::output, path + ": cannot write");
+}
+
 void put(std::string& out, double v) {
   char buf[32];
   out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
@@ -204,14 +215,9 @@ int run_curvature(const CurvatureArgs& a, const Common& common) {
     }
     out += '\n';
   }
-  if (a.csv.empty() || a.csv == "-") {
-    std::fwrite(out.data(), 1, out.size(), stdout);
-  } else {
-    std::FILE* file = std::fopen(a.csv.c_str(), "wb");
-    if (!file || std::fwrite(out.data(), 1, out.size(), file) != out.size() || std::fclose(file) != 0)
-      throw Error(ErrorCode::output, a.csv + ": cannot write");
-    if (!common.quiet) std::fprintf(stderr, "tpdm: wrote %zu rows to %s\n", f.size(), a.csv.c_str());
-  }
+  write_text(a.csv.empty() ? "-" : a.csv, out);
+  if (!a.csv.empty() && a.csv != "-" && !common.quiet)
+    std::fprintf(stderr, "tpdm: wrote %zu rows to %s\n", f.size(), a.csv.c_str());
   return 0;
 }
 
@@ -309,12 +315,7 @@ int run_quantization(const QuantizationArgs& a, const Common& common) {
       }
       out += '\n';
     }
-    if (a.csv == "-") std::fwrite(out.data(), 1, out.size(), stdout);
-    else {
-      std::FILE* f = std::fopen(a.csv.c_str(), "wb");
-      if (!f || std::fwrite(out.data(), 1, out.size(), f) != out.size() || std::fclose(f) != 0)
-        throw Error(ErrorCode::output, a.csv + ": cannot write");
-    }
+    write_text(a.csv, out);
   }
   if (a.json) {
     nlohmann::json rows = nlohmann::json::array();
@@ -397,12 +398,7 @@ int run_eval(const EvalArgs& a, const Common& common) {
       }
       out += r.error.empty() ? ",ok\n" : ",skipped\n";
     }
-    if (a.csv == "-") std::fwrite(out.data(), 1, out.size(), stdout);
-    else {
-      std::FILE* f = std::fopen(a.csv.c_str(), "wb");
-      if (!f || std::fwrite(out.data(), 1, out.size(), f) != out.size() || std::fclose(f) != 0)
-        throw Error(ErrorCode::output, a.csv + ": cannot write");
-    }
+    write_text(a.csv, out);
   }
   if (a.json) {
     nlohmann::json jrows = nlohmann::json::array();

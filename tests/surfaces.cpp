@@ -8,7 +8,26 @@ namespace tpdm::test {
 
 namespace {
 constexpr double pi = std::numbers::pi;
+
+// Triangles of a grid of rows of `nu` vertices (row j at j * nu), alternate
+// rows offset by half a cell; `quad_rows` bands, the last one joining the
+// last row to row 0 when `wrap` (the row count is then even).
+void add_offset_grid(Mesh& m, int nu, int quad_rows, bool wrap) {
+  const int rows = wrap ? quad_rows : quad_rows + 1;
+  auto id = [&](int i, int j) { return static_cast<Index>((j % rows) * nu + (i % nu)); };
+  for (int j = 0; j < quad_rows; ++j)
+    for (int i = 0; i < nu; ++i) {
+      if (j % 2 == 0) {
+        m.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        m.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
 }
+
+}  // namespace
 
 Mesh icosphere(double R, int levels) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
@@ -52,39 +71,20 @@ Mesh cylinder(double R, double height, int around, int along) {
       const double a = 2 * pi * (i + 0.5 * (j % 2)) / around;
       m.points.emplace_back(R * std::cos(a), R * std::sin(a), height * j / along);
     }
-  auto id = [&](int i, int j) { return static_cast<Index>(j * around + (i % around)); };
-  for (int j = 0; j < along; ++j)
-    for (int i = 0; i < around; ++i) {
-      if (j % 2 == 0) {
-        m.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
-        m.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-      } else {
-        m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-      }
-    }
+  add_offset_grid(m, around, along, false);
   return m;
 }
 
-Mesh torus(double R, double r, int nu, int nv, double phase) {
+Mesh torus(double R, double r, int nu, int nv, double phase, double (*tube)(double u, double v)) {
   Mesh m;
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
       const double u = 2 * pi * (i + phase + 0.5 * (j % 2)) / nu;
       const double v = 2 * pi * (j + phase) / nv;
-      m.points.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+      const double rt = tube ? r * tube(u, v) : r;
+      m.points.emplace_back((R + rt * std::cos(v)) * std::cos(u), (R + rt * std::cos(v)) * std::sin(u), rt * std::sin(v));
     }
-  auto id = [&](int i, int j) { return static_cast<Index>((j % nv) * nu + (i % nu)); };
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      if (j % 2 == 0) {
-        m.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
-        m.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-      } else {
-        m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-      }
-    }
+  add_offset_grid(m, nu, nv, true);
   return m;
 }
 

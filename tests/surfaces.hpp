@@ -15,9 +15,10 @@ Mesh uv_sphere(double R, int n_lat, int n_lon);
 // Open cylinder of radius R along z, from z = 0 to z = height.
 Mesh cylinder(double R, double height, int around, int along);
 
-// Torus: ring radius R, tube radius r; u around the z axis, v around the tube.
-// `phase` shifts both parameters by a fraction of a cell (re-triangulation).
-Mesh torus(double R, double r, int nu, int nv, double phase = 0.0);
+// Torus: ring radius R, tube radius r; u around the z axis, v around the tube
+// (nv even). `phase` shifts both parameters by a fraction of a cell
+// (re-triangulation); `tube`, when given, multiplies r at (u, v) (bumps).
+Mesh torus(double R, double r, int nu, int nv, double phase = 0.0, double (*tube)(double u, double v) = nullptr);
 
 // Upper hemisphere z >= 0 of radius R, open at the equator (lat-long grid
 // with a pole fan).
