@@ -88,11 +88,16 @@ Mesh torus(double R, double r, int nu, int nv, double phase, double (*tube)(doub
   return m;
 }
 
-Mesh hemisphere(double R, int n_lat, int n_lon) {
+namespace {
+
+// North pole, then `rings` rings of n_lon vertices at polar angles
+// theta_step * j (alternate rings offset by half a cell), a fan at the pole,
+// bands between rings, and a south pole fan when `south` is set.
+Mesh polar_grid(double R, int rings, double theta_step, int n_lon, bool south) {
   Mesh m;
-  m.points.emplace_back(0, 0, R);  // pole
-  for (int j = 1; j <= n_lat; ++j) {
-    const double theta = 0.5 * pi * j / n_lat;  // from the pole to the equator
+  m.points.emplace_back(0, 0, R);
+  for (int j = 1; j <= rings; ++j) {
+    const double theta = theta_step * j;
     for (int i = 0; i < n_lon; ++i) {
       const double phi = 2 * pi * (i + 0.5 * (j % 2)) / n_lon;
       m.points.emplace_back(R * std::sin(theta) * std::cos(phi), R * std::sin(theta) * std::sin(phi),
@@ -101,7 +106,7 @@ Mesh hemisphere(double R, int n_lat, int n_lon) {
   }
   auto id = [&](int i, int j) { return static_cast<Index>(1 + (j - 1) * n_lon + (i % n_lon)); };
   for (int i = 0; i < n_lon; ++i) m.triangles.push_back({0, id(i, 1), id(i + 1, 1)});
-  for (int j = 1; j < n_lat; ++j)
+  for (int j = 1; j < rings; ++j)
     for (int i = 0; i < n_lon; ++i) {
       if (j % 2 == 0) {
         m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j)});
@@ -111,37 +116,19 @@ Mesh hemisphere(double R, int n_lat, int n_lon) {
         m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
       }
     }
+  if (south) {
+    m.points.emplace_back(0, 0, -R);
+    const Index s = static_cast<Index>(m.points.size() - 1);
+    for (int i = 0; i < n_lon; ++i) m.triangles.push_back({s, id(i + 1, rings), id(i, rings)});
+  }
   return m;
 }
 
-Mesh uv_sphere(double R, int n_lat, int n_lon) {
-  Mesh m;
-  m.points.emplace_back(0, 0, R);
-  for (int j = 1; j < n_lat; ++j) {
-    const double theta = pi * j / n_lat;
-    for (int i = 0; i < n_lon; ++i) {
-      const double phi = 2 * pi * (i + 0.5 * (j % 2)) / n_lon;
-      m.points.emplace_back(R * std::sin(theta) * std::cos(phi), R * std::sin(theta) * std::sin(phi),
-                            R * std::cos(theta));
-    }
-  }
-  m.points.emplace_back(0, 0, -R);
-  const Index south = static_cast<Index>(m.points.size() - 1);
-  auto id = [&](int i, int j) { return static_cast<Index>(1 + (j - 1) * n_lon + (i % n_lon)); };
-  for (int i = 0; i < n_lon; ++i) m.triangles.push_back({0, id(i, 1), id(i + 1, 1)});
-  for (int j = 1; j + 1 < n_lat; ++j)
-    for (int i = 0; i < n_lon; ++i) {
-      if (j % 2 == 0) {
-        m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j)});
-        m.triangles.push_back({id(i + 1, j), id(i, j + 1), id(i + 1, j + 1)});
-      } else {
-        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
-        m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
-      }
-    }
-  for (int i = 0; i < n_lon; ++i) m.triangles.push_back({south, id(i + 1, n_lat - 1), id(i, n_lat - 1)});
-  return m;
-}
+}  // namespace
+
+Mesh hemisphere(double R, int n_lat, int n_lon) { return polar_grid(R, n_lat, 0.5 * pi / n_lat, n_lon, false); }
+
+Mesh uv_sphere(double R, int n_lat, int n_lon) { return polar_grid(R, n_lat - 1, pi / n_lat, n_lon, true); }
 
 Vec3 torus_u_direction(const Vec3& p) { return Vec3(-p[1], p[0], 0).normalized(); }
 
