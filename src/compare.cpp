@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -156,7 +157,13 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
   std::vector<SurfacePoint> matches;
   {
     const SurfaceIndex index(distorted);
-    matches = project_points(index, reference.points, used);
+    // The distorted vertex of the same index, when there is one, bounds the
+    // distance (often tightly: most distortions keep the connectivity).
+    const std::vector<std::uint8_t> dist_used = referenced_vertices(distorted);
+    std::vector<double> bound(reference.points.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t v = 0; v < std::min(reference.points.size(), distorted.points.size()); ++v)
+      if (dist_used[v]) bound[v] = (reference.points[v] - distorted.points[v]).norm();
+    matches = project_points(index, reference.points, used, bound);
   }
   res.seconds.matching = since(t);
 

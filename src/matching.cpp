@@ -150,8 +150,11 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) ib[3 * f + k] = mesh.triangles[f][k];
   impl_->scale = scale;
+  rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_LOW);
   rtcCommitGeometry(geom);
   impl_->scene = rtcNewScene(impl_->device);
+  // The Morton builder: several times faster to build, queries barely slower.
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_LOW);
   rtcAttachGeometry(impl_->scene, geom);
   rtcReleaseGeometry(geom);
   rtcCommitScene(impl_->scene);
@@ -181,6 +184,22 @@ SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance) const {
   if (s.best.face == std::numeric_limits<Index>::max()) return SurfacePoint{0, {1, 0, 0}, std::numeric_limits<double>::infinity()};
   s.best.distance = std::sqrt(s.best_d2);
   return s.best;
+}
+
+std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<const Vec3> points,
+                                         std::span<const std::uint8_t> active, std::span<const double> bounds) {
+  std::vector<SurfacePoint> out(points.size());
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(points.size());
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (!active.empty() && !active[k]) continue;
+    // A little above the bound: the candidate that gave it must not be lost to rounding.
+    SurfacePoint sp = index.closest(points[k], bounds[k] * (1 + 1e-9));
+    if (!std::isfinite(sp.distance)) sp = index.closest(points[k]);
+    out[k] = sp;
+  }
+  return out;
 }
 
 std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<const Vec3> points,

@@ -75,3 +75,24 @@ TEST(Matching, MaximumDistanceLimitsTheSearch) {
   EXPECT_TRUE(std::isinf(index.closest(Vec3(0, 0, 3), 1.0).distance));
   EXPECT_NEAR(index.closest(Vec3(0, 0, 3), 2.5).distance, 2.0, 1e-12);
 }
+
+TEST(Matching, DistanceBoundsGiveTheSameAnswer) {
+  const Mesh m = test::torus(2.0, 0.7, 40, 20);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  std::vector<Vec3> q;
+  std::vector<double> bounds;
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    q.push_back(m.points[v] + Vec3(u(rng), u(rng), u(rng)));
+    // Any surface point bounds the distance: here the vertex itself, or none.
+    bounds.push_back(v % 3 == 0 ? std::numeric_limits<double>::infinity() : (q.back() - m.points[v]).norm());
+  }
+  const SurfaceIndex index(m);
+  const auto plain = project_points(index, q);
+  const auto bounded = project_points(index, q, {}, bounds);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    EXPECT_EQ(bounded[i].face, plain[i].face);
+    EXPECT_EQ(bounded[i].distance, plain[i].distance);
+    EXPECT_EQ(bounded[i].bary, plain[i].bary);
+  }
+}

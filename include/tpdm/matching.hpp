@@ -52,4 +52,10 @@ std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<co
                                          std::span<const std::uint8_t> active = {},
                                          double max_distance = std::numeric_limits<double>::infinity());
 
+// The same, with a bound per point on its distance to the surface (any point
+// of the surface gives one): the search starts at that radius. The result is
+// the same as without bounds; only the search is shorter.
+std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<const Vec3> points,
+                                         std::span<const std::uint8_t> active, std::span<const double> bounds);
+
 }  // namespace tpdm
