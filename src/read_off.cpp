@@ -20,17 +20,14 @@ std::size_t count_from(TextCursor& in, const char* what, std::size_t limit) {
 Mesh parse_off(const std::string& bytes, const std::string& name, ReadReport* report) {
   TextCursor in(bytes.data(), bytes.data() + bytes.size(), name);
   std::string_view head = in.token_any();
-  // Accept the keyword alone or glued to the counts' line ("OFF 8 6 0").
-  bool has_colors = false;
+  // "OFF", or with the prefixes of colours, normals and texture coordinates
+  // (COFF, NOFF, STOFF, ...): what follows the coordinates on a line is ignored.
   if (head.size() >= 3 && head.substr(head.size() - 3) == "OFF") {
-    const std::string_view prefix = head.substr(0, head.size() - 3);
-    for (char c : prefix)
+    for (char c : head.substr(0, head.size() - 3))
       if (c != 'C' && c != 'N' && c != 'S' && c != 'T') in.fail("not an OFF file: header '" + std::string(head.substr(0, 40)) + "'");
-    if (prefix.find('C') != std::string_view::npos) has_colors = true;
   } else {
     in.fail("not an OFF file: expected 'OFF', found '" + std::string(head.substr(0, 40)) + "'");
   }
-  (void)has_colors;
   // A vertex takes at least 6 bytes ("0 0 0\n"), a face at least 8.
   const std::size_t nv = count_from(in, "vertex count", bytes.size() / 6 + 1);
   const std::size_t nf = count_from(in, "face count", bytes.size() / 8 + 1);
