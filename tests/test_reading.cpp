@@ -263,6 +263,8 @@ TEST(ReadingFuzz, MutatedFilesNeverCrash) {
         }
       } catch (const Error& e) {
         EXPECT_EQ(e.code(), ErrorCode::bad_input) << e.what();
+        for (char ch : std::string(e.what()))
+          ASSERT_FALSE(static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) << "control character in: " << e.what();
         ++rejected;
       }
     }
