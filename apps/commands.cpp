@@ -123,6 +123,13 @@ nlohmann::json distance_json(const SurfaceDistance& d) {
           {"diagonal", d.diagonal}};
 }
 
+void print_distances(const SurfaceDistance& d) {
+  std::printf("Hausdorff %.6g (%.4g of the diagonal), one-sided %.6g / %.6g\n", d.hausdorff, d.hausdorff / d.diagonal,
+              d.ab.hausdorff, d.ba.hausdorff);
+  std::printf("RMS       %.6g (%.4g of the diagonal), MRMS %.6g, one-sided %.6g / %.6g\n", d.rms, d.rms / d.diagonal,
+              d.mrms, d.ab.rms, d.ba.rms);
+}
+
 int run_compare(const CompareArgs& a, const Common& common) {
   const std::vector<MetricKind> metrics = parse_metrics(a.metrics);
   auto wants = [&](MetricKind m) { return std::find(metrics.begin(), metrics.end(), m) != metrics.end(); };
@@ -136,10 +143,7 @@ int run_compare(const CompareArgs& a, const Common& common) {
       j["distances"] = distance_json(*geometric);
       std::printf("%s\n", j.dump(2).c_str());
     } else {
-      std::printf("Hausdorff %.6g (%.4g of the diagonal), one-sided %.6g / %.6g\n", geometric->hausdorff,
-                  geometric->hausdorff / geometric->diagonal, geometric->ab.hausdorff, geometric->ba.hausdorff);
-      std::printf("RMS       %.6g (%.4g of the diagonal), MRMS %.6g, one-sided %.6g / %.6g\n", geometric->rms,
-                  geometric->rms / geometric->diagonal, geometric->mrms, geometric->ab.rms, geometric->ba.rms);
+      print_distances(*geometric);
     }
     return 0;
   }
@@ -190,10 +194,7 @@ int run_compare(const CompareArgs& a, const Common& common) {
   if (r.misprojected) std::printf("repaired %zu vertices that project onto another component\n", r.misprojected);
   if (!a.map.empty()) std::printf("map     %s\n", a.map.c_str());
   if (geometric) {
-    std::printf("Hausdorff %.6g (%.4g of the diagonal), one-sided %.6g / %.6g\n", geometric->hausdorff,
-                geometric->hausdorff / geometric->diagonal, geometric->ab.hausdorff, geometric->ba.hausdorff);
-    std::printf("RMS       %.6g (%.4g of the diagonal), MRMS %.6g, one-sided %.6g / %.6g\n", geometric->rms,
-                geometric->rms / geometric->diagonal, geometric->mrms, geometric->ab.rms, geometric->ba.rms);
+    print_distances(*geometric);
   }
   std::printf("time    %.3f s\n", r.total_seconds);
   return 0;
@@ -237,11 +238,7 @@ int run_demo(const DemoArgs& a, const Common& common) {
   const Mesh rough = add_noise(ref.mesh, noise);
   const Result rs = compare(ref.mesh, smooth);
   const Result rr = compare(ref.mesh, rough);
-  auto rms = [&](const Mesh& m) {
-    double s = 0;
-    for (std::size_t v = 0; v < m.points.size(); ++v) s += (m.points[v] - ref.mesh.points[v]).squaredNorm();
-    return std::sqrt(s / static_cast<double>(m.points.size()));
-  };
+  auto rms = [&](const Mesh& m) { return rms_displacement(ref.mesh, m); };
   if (!a.out_dir.empty()) {
     std::filesystem::create_directories(a.out_dir);
     write_mesh(smooth, a.out_dir + "/noise_smooth.ply");

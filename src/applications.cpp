@@ -9,15 +9,6 @@
 
 namespace tpdm {
 
-namespace {
-
-double rms_displacement(const Mesh& a, const Mesh& b) {
-  double s = 0;
-  for (std::size_t v = 0; v < a.points.size(); ++v) s += (a.points[v] - b.points[v]).squaredNorm();
-  return std::sqrt(s / static_cast<double>(a.points.size()));
-}
-
-}  // namespace
 
 QuantizationStudy quantization_study(const Mesh& mesh, const QuantizationOptions& o) {
   if (o.min_bits < 1 || o.max_bits > 40 || o.min_bits > o.max_bits)

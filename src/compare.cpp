@@ -30,13 +30,6 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw Error(ErrorCode::usage, "invalid option: " + what);
 }
 
-std::vector<std::uint8_t> used_mask(const Adjacency& adj) {
-  const std::size_t nv = adj.face_offset.size() - 1;
-  std::vector<std::uint8_t> m(nv);
-  for (std::size_t v = 0; v < nv; ++v) m[v] = adj.face_offset[v] != adj.face_offset[v + 1];
-  return m;
-}
-
 std::string edge_warning(const char* which, const Adjacency& adj) {
   const EdgeCounts c = count_edges(adj);
   if (c.non_manifold == 0 && c.inconsistent == 0) return {};
@@ -112,7 +105,7 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
   res.seconds.adjacency = since(t);
   for (auto [name, adj] : {std::pair{"reference", &ref_adj}, std::pair{"distorted", &dist_adj}})
     if (auto w = edge_warning(name, *adj); !w.empty()) res.warnings.push_back(w);
-  const std::vector<std::uint8_t> used = used_mask(ref_adj);
+  const std::vector<std::uint8_t> used = referenced_vertices(reference);
 
   // Eq. 1 on both meshes, with the radius of the reference (Sec. 3.2).
   res.radius = o.radius_ratio * box_diagonal(reference, o.box);
@@ -127,15 +120,14 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
   res.seconds.curvature_distorted = since(t);
 
   // eps: a fraction of the average mean curvature of the reference (eq. 3, 5).
-  double hsum = 0, ballsum = 0;
+  res.epsilon = o.epsilon_ratio * average_mean_curvature(ref_field, used);
+  double ballsum = 0;
   std::size_t nused = 0;
-  for (std::size_t v = 0; v < reference.points.size(); ++v) {
-    if (!used[v]) continue;
-    hsum += 0.5 * (ref_field.kmin[v] + ref_field.kmax[v]);
-    ballsum += ref_field.ball_size[v];
-    ++nused;
-  }
-  res.epsilon = o.epsilon_ratio * hsum / static_cast<double>(nused);
+  for (std::size_t v = 0; v < reference.points.size(); ++v)
+    if (used[v]) {
+      ballsum += ref_field.ball_size[v];
+      ++nused;
+    }
   res.mean_ball_vertices = ballsum / static_cast<double>(nused);
 
   // Sec. 3.3: masking weights on the reference.

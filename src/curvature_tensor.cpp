@@ -261,6 +261,17 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
   return field;
 }
 
+double average_mean_curvature(const CurvatureField& field, std::span<const std::uint8_t> used) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < field.size(); ++v)
+    if (used[v]) {
+      sum += 0.5 * (field.kmin[v] + field.kmax[v]);
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
 CurvatureField curvature_tensors(const Mesh& mesh, double radius, const CurvatureOptions& options) {
   return curvature_tensors(mesh, build_adjacency(mesh), radius, options);
 }

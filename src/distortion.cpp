@@ -31,16 +31,8 @@ double uniform01(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) 
 std::vector<double> vertex_roughness(const Mesh& mesh, double radius_ratio, int smoothing) {
   const Adjacency adj = build_adjacency(mesh);
   const CurvatureField field = curvature_tensors(mesh, adj, radius_ratio * box_diagonal(mesh));
-  const Options defaults;
-  double hsum = 0;
-  std::size_t n = 0;
-  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-    if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;
-    hsum += 0.5 * (field.kmin[v] + field.kmax[v]);
-    ++n;
-  }
   RoughnessOptions ro;
-  ro.epsilon = n ? defaults.epsilon_ratio * hsum / static_cast<double>(n) : 0.0;
+  ro.epsilon = Options{}.epsilon_ratio * average_mean_curvature(field, referenced_vertices(mesh));
   const std::vector<double> w = roughness_weights(mesh, adj, field, ro).weight();
   std::vector<double> r(w.size());
   for (std::size_t v = 0; v < w.size(); ++v) r[v] = 1.0 - w[v];
@@ -124,6 +116,12 @@ Mesh add_noise(const Mesh& mesh, const NoiseOptions& o) {
 }  // namespace tpdm
 
 namespace tpdm {
+
+double rms_displacement(const Mesh& before, const Mesh& after) {
+  double s = 0;
+  for (std::size_t v = 0; v < before.points.size(); ++v) s += (after.points[v] - before.points[v]).squaredNorm();
+  return std::sqrt(s / static_cast<double>(before.points.size()));
+}
 
 Mesh apply(const Mesh& mesh, const DistortionStep& step) {
   switch (step.kind) {

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "tpdm/adjacency.hpp"
@@ -122,6 +123,10 @@ struct CurvatureField {
 };
 
 // Parallel over vertices; the result does not depend on the thread count.
+// Average of the mean curvature (kmin + kmax) / 2 over the vertices whose
+// `used` flag is set; eps of eq. 3 and 5 is a fraction of it. 0 when none.
+double average_mean_curvature(const CurvatureField& field, std::span<const std::uint8_t> used);
+
 CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adjacency, double radius,
                                  const CurvatureOptions& options = {});
 CurvatureField curvature_tensors(const Mesh& mesh, double radius, const CurvatureOptions& options = {});

@@ -74,6 +74,9 @@ struct DistortionStep {
 };
 Mesh apply(const Mesh& mesh, const DistortionStep& step);
 
+// RMS distance moved by the vertices from `before` to `after` (same vertex count).
+double rms_displacement(const Mesh& before, const Mesh& after);
+
 // Uniform double in [0, 1) from (seed, stream, index): a counter-based
 // generator (splitmix64), independent of evaluation order.
 double uniform01(std::uint64_t seed, std::uint64_t stream, std::uint64_t index);
