@@ -2,6 +2,7 @@
 #include "tpdm/ball_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -115,6 +116,95 @@ double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
   const Vec3 e1 = (b - a).normalized();
   const Vec3 un = n / len;
   return triangle_ball_area(a, b, c, e1, un.cross(e1), un, center, radius);
+}
+
+namespace {
+
+// g(s) = asin(s) - s sqrt(1 - s^2) = sum_k 2 C(2k, k) / 4^k / (2k + 3) s^(2k + 3),
+// the circular segment over rho^2. Nine terms hold it to rounding for s^2 <= 1/64.
+constexpr int kSegmentTerms = 9;
+constexpr double kSeriesLimit = 1.0 / 64;
+constexpr std::array<double, kSegmentTerms> segment_coefficients() {
+  std::array<double, kSegmentTerms> c{};
+  c[0] = 2.0 / 3.0;
+  for (int k = 1; k < kSegmentTerms; ++k)
+    c[k] = c[k - 1] * (2.0 * k - 1) / (2.0 * k) * (2.0 * k + 1) / (2.0 * k + 3);
+  return c;
+}
+constexpr auto kSegment = segment_coefficients();
+
+// g(s) for s^2 = z: the polynomial in Estrin's form (short dependency chains).
+double circular_segment(double z) {
+  if (z <= kSeriesLimit) {
+    const auto& c = kSegment;
+    const double z2 = z * z, z4 = z2 * z2;
+    const double p = (c[0] + c[1] * z) + z2 * (c[2] + c[3] * z) +
+                     z4 * ((c[4] + c[5] * z) + z2 * (c[6] + c[7] * z) + z4 * c[8]);
+    return p * z * std::sqrt(z);
+  }
+  const double s = std::sqrt(std::min(z, 1.0));
+  return std::asin(s) - s * std::sqrt(std::max(0.0, 1 - z));
+}
+
+}  // namespace
+
+double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const double d2[3], const double exit[3],
+                              double area, const Vec3& normal, const Vec3& center, double radius) {
+  if (!(area > 0)) return 0;
+  const double r2 = radius * radius;
+  const Vec3* p[3] = {&a, &b, &c};
+  const int mask = (d2[0] <= r2) | (d2[1] <= r2) << 1 | (d2[2] <= r2) << 2;
+  if (mask == 7) return area;
+  if (mask == 0) return triangle_ball_area(a, b, c, center, radius);
+  // k: the lone vertex (inside when one is, outside when two are); i, j the
+  // others. Selections rather than branches: the two cases alternate at random.
+  constexpr int kLone[8] = {0, 0, 1, 2, 2, 1, 0, 0};
+  const bool one = mask == 1 || mask == 2 || mask == 4;
+  const int k = kLone[mask], i = (k + 1) % 3, j = (k + 2) % 3;
+  // The far edge i-j of a lone vertex inside must miss the disk, or the
+  // boundary has more than one arc.
+  {
+    const Vec3 d = *p[j] - *p[i];
+    const double dd = d.squaredNorm(), md = (*p[i] - center).dot(d);
+    if (one & (md < 0) & (md > -dd) & (d2[i] * dd - md * md < r2 * dd))
+      return triangle_ball_area(a, b, c, center, radius);
+  }
+  // The exit points on the crossing edges k-i and j-k, from their ends inside.
+  const double ti = exit[k], tj = exit[j];
+  const int fi = one ? k : i, ti_ = one ? i : k, fj = one ? k : j, tj_ = one ? j : k;
+  const Vec3 X = *p[fi] + ti * (*p[ti_] - *p[fi]), Y = *p[fj] + tj * (*p[tj_] - *p[fj]);
+  const double w1 = one;
+  const double polygon = area * (w1 * (ti * tj) + (1 - w1) * (1 - (1 - ti) * (1 - tj)));
+  const Vec3& pk = *p[k];
+  const double h = (center - a).dot(normal);
+  const double rho2 = r2 - h * h;
+  if (!(rho2 > 0)) return polygon;
+  const double segment = rho2 * circular_segment((X - Y).squaredNorm() * (0.25 / rho2));
+  // Which side of the chord the disk's centre lies on: (centre - M) is the
+  // in-plane perpendicular from the chord's midpoint M plus a normal part.
+  const Vec3 M = 0.5 * (X + Y);
+  const bool centre_on_k_side = (pk - M).dot(center - M) > 0;
+  // The arc lies away from a lone vertex inside, towards a lone vertex outside.
+  const double major = one != centre_on_k_side;
+  return std::clamp(polygon + segment + major * (std::numbers::pi * rho2 - 2 * segment), 0.0, area);
+}
+
+double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double len = n.norm();
+  if (len == 0) return 0;
+  const Vec3* p[3] = {&a, &b, &c};
+  const double r2 = radius * radius;
+  double d2[3], exit[3];
+  for (int m = 0; m < 3; ++m) d2[m] = (*p[m] - center).squaredNorm();
+  for (int m = 0; m < 3; ++m) {
+    const int q = (m + 1) % 3;
+    const bool from_m = d2[m] <= r2;  // only crossing edges are read
+    const Vec3& from = from_m ? *p[m] : *p[q];
+    const Vec3 d = (from_m ? *p[q] : *p[m]) - from;
+    exit[m] = exit_parameter((from - center).dot(d), d.squaredNorm(), (from_m ? d2[m] : d2[q]) - r2);
+  }
+  return cut_triangle_ball_area(a, b, c, d2, exit, 0.5 * len, n / len, center, radius);
 }
 
 double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, double radius) {

@@ -46,16 +46,14 @@ FaceGeometry face_geometry(const Mesh& mesh) {
   const std::size_t nf = mesh.triangles.size();
   FaceGeometry g;
   g.area.resize(nf);
-  g.frame.resize(nf);
+  g.normal.resize(nf);
 #pragma omp parallel for schedule(static)
   for (std::size_t f = 0; f < nf; ++f) {
     const Triangle& t = mesh.triangles[f];
     const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
     const double len = n.norm();
     g.area[f] = 0.5 * len;
-    const Vec3 un = len > 0 ? Vec3(n / len) : Vec3::UnitZ();
-    const Vec3 e1 = (mesh.points[t[1]] - mesh.points[t[0]]).normalized();
-    g.frame[f] = {e1, un.cross(e1), un};
+    g.normal[f] = len > 0 ? Vec3(n / len) : Vec3::UnitZ();
   }
   return g;
 }
@@ -64,6 +62,20 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
   BallData d;
   d.edges = edge_geometry(mesh, adj);
   d.faces = face_geometry(mesh);
+  const std::size_t nf = mesh.triangles.size();
+  d.face_edges.resize(nf);
+#pragma omp parallel for schedule(static)
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Triangle& t = mesh.triangles[f];
+    for (int m = 0; m < 3; ++m) {
+      const auto ring = adj.neighbours(t[m]);
+      const auto edges = adj.neighbour_edges(t[m]);
+      const Index w = t[(m + 1) % 3];
+      std::size_t k = 0;
+      while (ring[k] != w) ++k;  // every triangle side is an edge of the adjacency
+      d.face_edges[f][m] = edges[k];
+    }
+  }
   const std::size_t nv = mesh.points.size();
   d.stars.resize(nv);
 #pragma omp parallel for schedule(static, 4096)
@@ -94,92 +106,94 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   const Vec3& c = mesh.points[v];
   const double r2 = radius * radius;
   const std::uint32_t in_mark = 2 * (v + 1), out_mark = in_mark + 1;
-  // Inside test, once per vertex and ball; vertices found inside join the walk.
-  auto inside = [&](Index u) {
-    const std::uint32_t s = ws.stamp[u];
-    if (s == in_mark) return true;
-    if (s == out_mark) return false;
-    const bool in = (mesh.points[u] - c).squaredNorm() <= r2;
-    ws.stamp[u] = in ? in_mark : out_mark;
-    if (in) ws.queue.push_back(u);
-    return in;
-  };
-  auto face_ball_area = [&](Index f) {
+  // After the crossing edges' exit parameters are known.
+  auto cut_area = [&](Index f) {
     const Triangle& tri = mesh.triangles[f];
-    const FaceFrame& fr = data.faces.frame[f];
-    return triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], fr.e1, fr.e2,
-                              fr.normal, c, radius);
+    const auto& fe = data.face_edges[f];
+    const double d2[3] = {ws.dist2[tri[0]], ws.dist2[tri[1]], ws.dist2[tri[2]]};
+    const double exit[3] = {ws.edge_exit[fe[0]], ws.edge_exit[fe[1]], ws.edge_exit[fe[2]]};
+    return cut_triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], d2, exit,
+                                  data.faces.area[f], data.faces.normal[f], c, radius);
   };
   // Symmetric accumulator: xx, yy, zz, xy, xz, yz.
   double t[6] = {0, 0, 0, 0, 0, 0};
-  auto add = [&t](double s, const Vec3& d) {
-    t[0] += s * d[0] * d[0];
-    t[1] += s * d[1] * d[1];
-    t[2] += s * d[2] * d[2];
-    t[3] += s * d[0] * d[1];
-    t[4] += s * d[0] * d[2];
-    t[5] += s * d[1] * d[2];
-  };
   double area = 0;
   ws.queue.clear();
   ws.border.clear();
+  ws.crossing.clear();
+  ws.cut.clear();
   ws.queue.push_back(v);
   ws.stamp[v] = in_mark;
+  ws.dist2[v] = 0;
   for (std::size_t qi = 0; qi < ws.queue.size(); ++qi) {
     const Index u = ws.queue[qi];
+    // Every vertex inside brings its star: half of each edge, a third of each triangle.
+    const VertexStar& st = data.stars[u];
+    for (int k = 0; k < 6; ++k) t[k] += st.tensor[k];
+    area += st.area;
     const auto ring = adj.neighbours(u);
     const auto ring_edges = adj.neighbour_edges(u);
-    bool frontier = data.stars[u].on_border;
-    for (Index w : ring) frontier |= !inside(w);
-    if (!frontier) {
-      // u, its edges and its triangles lie wholly in the ball.
-      const VertexStar& st = data.stars[u];
-      for (int k = 0; k < 6; ++k) t[k] += st.tensor[k];
-      area += st.area;
-      continue;
-    }
-    // Each edge: half from each end inside, or the clipped part from its only end inside.
-    const Vec3& pu = mesh.points[u];
+    bool frontier = false;
     for (std::size_t k = 0; k < ring.size(); ++k) {
+      // Inside test, once per vertex and ball; vertices found inside join the walk.
       const Index w = ring[k];
-      const EdgeData& ed = data.edges[ring_edges[k]];
-      const bool w_in = ws.stamp[w] == in_mark;
-      if (compensate_borders && adj.edge_kind[ring_edges[k]] == EdgeKind::border && (!w_in || u < w)) {
-        // Area without dihedral angle along this edge: the half-height strip
-        // of its triangle, 3/4 of the triangle's part in the ball.
-        ws.border.push_back({ed.direction, kBorderStripFraction * face_ball_area(adj.edge_faces[ring_edges[k]][0])});
+      const std::uint32_t s = ws.stamp[w];
+      if (s == in_mark) continue;
+      if (s != out_mark) {
+        const double d2 = (mesh.points[w] - c).squaredNorm();
+        ws.dist2[w] = d2;
+        if (d2 <= r2) {
+          ws.stamp[w] = in_mark;
+          ws.queue.push_back(w);
+          continue;
+        }
+        ws.stamp[w] = out_mark;
       }
-      if (ed.beta == 0) continue;
-      double len;
-      if (w_in) {
-        len = 0.5 * ed.length;
-      } else {
-        // From u (inside) to the sphere: the positive root of |pu + t d - c| = r.
-        const Vec3 d = mesh.points[w] - pu;
-        const Vec3 m = pu - c;
-        const double a = d.squaredNorm(), b = m.dot(d), cc = m.squaredNorm() - r2;
-        len = (-b + std::sqrt(std::max(0.0, b * b - a * cc))) / a * ed.length;
-      }
-      add(ed.beta * len, ed.direction);
+      // Edge u-w leaves the ball: its term counts from u to the sphere, not half.
+      frontier = true;
+      ws.crossing.push_back({u, w, ring_edges[k]});
     }
+    if (st.on_border && compensate_borders) {
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        const Index w = ring[k];
+        if (adj.edge_kind[ring_edges[k]] != EdgeKind::border || (ws.stamp[w] == in_mark && w < u)) continue;
+        // Area without dihedral angle along this edge: the half-height strip of its triangle.
+        ws.border.push_back({data.edges[ring_edges[k]].direction, adj.edge_faces[ring_edges[k]][0], 0.0});
+      }
+    }
+    if (!frontier) continue;
     for (Index f : adj.faces(u)) {
-      // A triangle wholly inside: a third from each vertex. One cut by the
-      // sphere: its exact part, once, from its smallest-index vertex inside.
+      // A triangle the sphere cuts: its exact part in place of the thirds its
+      // vertices inside brought, once, from its smallest-index vertex inside.
       const Triangle& tri = mesh.triangles[f];
-      bool all = true;
+      int in = 0;
       bool first = true;
       for (Index x : tri) {
-        if (x == u) continue;
-        if (ws.stamp[x] == in_mark) {
-          if (x < u) first = false;
-        } else {
-          all = false;
-        }
+        const bool x_in = ws.stamp[x] == in_mark;
+        in += x_in;
+        first &= !x_in || x >= u;
       }
-      if (all) area += data.faces.area[f] / 3.0;
-      else if (first) area += face_ball_area(f);
+      if (in < 3 && first) ws.cut.push_back({f, static_cast<Index>(in)});
     }
   }
+  // The clipped edges and triangles, in loops of their own (no branches
+  // between them: their square roots and divisions overlap).
+  for (const auto& [u, w, e] : ws.crossing) {
+    const Vec3& pu = mesh.points[u];
+    const Vec3 d = mesh.points[w] - pu;
+    const EdgeData& ed = data.edges[e];
+    const double te = exit_parameter((pu - c).dot(d), d.squaredNorm(), ws.dist2[u] - r2);
+    ws.edge_exit[e] = te;
+    const double s_e = ed.beta * (te - 0.5) * ed.length;
+    const Vec3& dir = ed.direction;
+    t[0] += s_e * dir[0] * dir[0];
+    t[1] += s_e * dir[1] * dir[1];
+    t[2] += s_e * dir[2] * dir[2];
+    t[3] += s_e * dir[0] * dir[1];
+    t[4] += s_e * dir[0] * dir[2];
+    t[5] += s_e * dir[1] * dir[2];
+  }
+  for (const auto& [f, in] : ws.cut) area += cut_area(f) - in * (data.faces.area[f] / 3.0);
   BallTensor out;
   out.area = area;
   out.vertices = ws.queue.size();
@@ -190,12 +204,16 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     if (!ws.border.empty()) {
       // Along a border direction the estimate lacks the fraction c of |B|:
       // divide that component by (1 - c), c capped at 1/2 (corners, lone triangles).
+      // The strip along a border edge: 3/4 of its triangle's part in the ball.
       double missing = 0;
-      for (const auto& item : ws.border) missing += item.second * inv;
+      for (auto& item : ws.border) missing += (item.strip = kBorderStripFraction * cut_area(item.face)) * inv;
       const double c = std::min(missing, kMaxBorderFraction);
       const double k = c / (missing * (1 - c));
       const Mat3 t0 = out.tensor;
-      for (const auto& [d, a] : ws.border) out.tensor += (k * a * inv) * d.dot(t0 * d) * d * d.transpose();
+      for (const auto& item : ws.border) {
+        const Vec3& d = item.direction;
+        out.tensor += (k * item.strip * inv) * d.dot(t0 * d) * d * d.transpose();
+      }
     }
   }
   return out;
@@ -242,9 +260,7 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
   field.ball_size.assign(nv, 0);
 #pragma omp parallel
   {
-    BallWorkspace ws;
-    ws.stamp.assign(nv, 0);
-    ws.queue.reserve(256);
+    BallWorkspace ws(nv, adj.edge_count());
 #pragma omp for schedule(dynamic, 512)
     for (std::size_t v = 0; v < nv; ++v) {
       if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;  // unreferenced

@@ -133,8 +133,7 @@ TEST(Curvature, BallInsideTheOneRingMatchesEquationOneByHand) {
     m.triangles.push_back({0, static_cast<Index>(1 + k), static_cast<Index>(1 + (k + 1) % n)});
   const Adjacency adj = build_adjacency(m);
   const double r = 0.4;
-  BallWorkspace ws;
-  ws.stamp.assign(m.points.size(), 0);
+  BallWorkspace ws(m.points.size(), adj.edge_count());
   const BallTensor b = curvature_tensor_at(m, adj, ball_data(m, adj), 0, r, ws);
 
   Mat3 expected = Mat3::Zero();
@@ -198,6 +197,37 @@ TEST(Curvature, TriangleBallAreaAgreesWithSampling) {
     const double sampled = area * inside / (n * (n + 1) / 2.0);
     EXPECT_NEAR(triangle_ball_area(a, b, c, center, radius), sampled, 0.01 * area + 1e-3) << "trial " << trial;
   }
+}
+
+TEST(Curvature, CutTriangleAreaAgreesWithGeneralClipping) {
+  // The walk's area of a triangle with one or two vertices inside (polygon
+  // plus circular segment) against the general clipping, over small and
+  // large arcs, minor and major segments, and far edges that cut the disk.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int counts[2][2] = {{0, 0}, {0, 0}};  // [vertices inside - 1][centre inside the triangle]
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double spread = trial % 2 ? 0.15 : 1.0;  // small triangles: short arcs (the series)
+    const Vec3 a(u(rng), u(rng), 0.2 * u(rng));
+    const Vec3 b = a + spread * Vec3(u(rng), u(rng), 0.2 * u(rng));
+    const Vec3 c = a + spread * Vec3(u(rng), u(rng), 0.2 * u(rng));
+    const Vec3 center = a + spread * Vec3(u(rng), u(rng), 0.3 * u(rng));
+    const double radius = spread * (0.05 + 1.2 * (u(rng) + 1) / 2);
+    int inside = 0;
+    for (const Vec3* p : {&a, &b, &c}) inside += (*p - center).squaredNorm() <= radius * radius;
+    if (inside == 0 || inside == 3) continue;
+    const Vec3 n = (b - a).cross(c - a);
+    const Vec3 q = center - n.dot(center - a) / n.squaredNorm() * n;  // projection on the plane
+    const bool contains = n.dot((b - a).cross(q - a)) >= 0 && n.dot((c - b).cross(q - b)) >= 0 &&
+                          n.dot((a - c).cross(q - c)) >= 0;
+    ++counts[inside - 1][contains];
+    const double area = 0.5 * n.norm();
+    EXPECT_NEAR(cut_triangle_ball_area(a, b, c, center, radius), triangle_ball_area(a, b, c, center, radius),
+                1e-12 * area)
+        << "trial " << trial;
+  }
+  for (auto& row : counts)
+    for (int n : row) EXPECT_GT(n, 50);
 }
 
 TEST(Curvature, SegmentClippedToTheBall) {

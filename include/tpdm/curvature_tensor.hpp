@@ -19,6 +19,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <vector>
 
@@ -44,32 +45,29 @@ EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adjacency);
 // triangle (b, a, c2), in (-pi, pi]; the atan2 form.
 double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2);
 
-// Per-triangle data: area and an orthonormal frame (e1 along the first
-// edge, e2 = normal x e1, normal), for the exact clipping by the ball.
-struct FaceFrame {
-  Vec3 e1, e2, normal;
-};
+// Per-triangle data: area and unit normal, for the exact clipping by the ball.
 struct FaceGeometry {
   std::vector<double> area;
-  std::vector<FaceFrame> frame;
+  std::vector<Vec3> normal;
 };
 
 FaceGeometry face_geometry(const Mesh& mesh);
 
-// What a vertex brings to every ball that holds it and all its neighbours:
-// half of each incident edge's term of eq. 1, a third of each incident
-// triangle's area. Inside such balls the walk adds these sums instead of
-// visiting the vertex's edges and triangles one by one.
+// What a vertex brings to every ball that holds it: half of each incident
+// edge's term of eq. 1, a third of each incident triangle's area. The walk
+// adds these sums for every vertex inside and then corrects, at the
+// frontier, the edges and triangles that the sphere cuts.
 struct VertexStar {
   double tensor[6];       // xx, yy, zz, xy, xz, yz of sum_e beta |e| / 2 ê êᵀ
   double area;            // sum_f |f| / 3
-  bool on_border;         // has a border edge: always visited one by one
+  bool on_border;         // has a border edge
 };
 
 // Everything the ball walk reads, built once per mesh.
 struct BallData {
   EdgeGeometry edges;
   FaceGeometry faces;
+  std::vector<std::array<Index, 3>> face_edges;  // edge of sides (t0, t1), (t1, t2), (t2, t0)
   std::vector<VertexStar> stars;
 };
 
@@ -78,10 +76,27 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adjacency);
 // Reusable buffers of the ball walk (one per thread).
 struct BallWorkspace {
   // stamp[u] == 2 (v + 1) when u is inside the ball of v, 2 (v + 1) + 1 when
-  // it was found outside: each distance is computed once per ball.
+  // it was found outside: each distance is computed once per ball, and kept
+  // in dist2[u] (squared, to the centre).
   std::vector<std::uint32_t> stamp;
+  std::vector<double> dist2;
   std::vector<Index> queue;
-  std::vector<std::pair<Vec3, double>> border;  // border edges in the ball: direction, missing area
+  std::vector<double> edge_exit;                // exit parameter of each edge leaving this ball
+  struct BorderEdge {
+    Vec3 direction;
+    Index face;
+    double strip;  // area of the strip without dihedral angle
+  };
+  std::vector<BorderEdge> border;               // border edges in the ball
+  std::vector<std::array<Index, 3>> crossing;   // edges leaving the ball: inside end, outside end, edge
+  std::vector<std::array<Index, 2>> cut;        // triangles the sphere cuts: face, vertices inside
+
+  BallWorkspace(std::size_t vertices, std::size_t edges)
+      : stamp(vertices, 0), dist2(vertices, 0.0), edge_exit(edges, 0.0) {
+    queue.reserve(256);
+    crossing.reserve(256);
+    cut.reserve(256);
+  }
 };
 
 struct BallTensor {
@@ -97,8 +112,7 @@ struct CurvatureOptions {
   bool compensate_borders = true;
 };
 
-// Eq. 1 at vertex v.
-// `workspace.stamp` must hold one zero-initialised entry per vertex.
+// Eq. 1 at vertex v. `workspace` must be made for the mesh's vertex count.
 BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adjacency, const BallData& data, Index v,
                                double radius, BallWorkspace& workspace, bool compensate_borders = true);
 
