@@ -51,6 +51,7 @@ add_library(tpdm
   src/validation.cpp
   src/evaluation.cpp
   src/parallel.cpp
+  src/huge_pages.cpp
 )
 target_include_directories(tpdm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

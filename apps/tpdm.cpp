@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "tpdm/error.hpp"
 #include "tpdm/distortion.hpp"
+#include "tpdm/huge_pages.hpp"
 #include "tpdm/parallel.hpp"
 
 using namespace tpdm;
@@ -56,6 +57,7 @@ void add_metric_options(CLI::App* cmd, Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  restart_with_huge_pages(argv);
   CLI::App app{"tpdm: how visible is the difference between a reference mesh and a processed one?\n"
                "Tensor-based Perceptual Distance Measure (Torkhani, Wang and Chassery, 2014)."};
   app.require_subcommand(1);

@@ -128,6 +128,7 @@ std::vector<std::size_t> parse_sizes(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  restart_with_huge_pages(argv);  // as the tpdm command does
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured
   std::string sizes_arg = "10k,100k,1M,4M", json_path, dir = (std::filesystem::temp_directory_path() / "tpdm_bench").string();
   std::size_t sweep_size = 1000000, retri_max = 1000000;

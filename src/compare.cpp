@@ -2,6 +2,7 @@
 #include "tpdm/compare.hpp"
 
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -12,6 +13,7 @@
 #include "tpdm/curvature_tensor.hpp"
 #include "tpdm/error.hpp"
 #include "tpdm/matching.hpp"
+#include "tpdm/parallel.hpp"
 #include "tpdm/pooling.hpp"
 #include "tpdm/psychometric.hpp"
 #include "tpdm/roughness.hpp"
@@ -100,8 +102,26 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
   };
   stage("connectivity", 0);
   auto t = Clock::now();
-  const Adjacency ref_adj = build_adjacency(reference);
-  const Adjacency dist_adj = build_adjacency(distorted);
+  // The two meshes' connectivity at once (each build is serial).
+  Adjacency ref_adj, dist_adj;
+  std::exception_ptr failure[2];
+#pragma omp parallel sections num_threads(2) if (thread_count() > 1)
+  {
+#pragma omp section
+    try {
+      ref_adj = build_adjacency(reference);
+    } catch (...) {
+      failure[0] = std::current_exception();
+    }
+#pragma omp section
+    try {
+      dist_adj = build_adjacency(distorted);
+    } catch (...) {
+      failure[1] = std::current_exception();
+    }
+  }
+  for (const auto& f : failure)
+    if (f) std::rethrow_exception(f);
   res.seconds.adjacency = since(t);
   for (auto [name, adj] : {std::pair{"reference", &ref_adj}, std::pair{"distorted", &dist_adj}})
     if (auto w = edge_warning(name, *adj); !w.empty()) res.warnings.push_back(w);

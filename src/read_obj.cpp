@@ -6,7 +6,7 @@
 
 namespace tpdm::detail {
 
-Mesh parse_obj(const std::string& bytes, const std::string& name, ReadReport* report) {
+Mesh parse_obj(std::string_view bytes, const std::string& name, ReadReport* report) {
   TextCursor in(bytes.data(), bytes.data() + bytes.size(), name);
   MeshBuilder builder(name);
   builder.reserve(bytes.size() / 40, bytes.size() / 20);

@@ -17,7 +17,7 @@ std::size_t count_from(TextCursor& in, const char* what, std::size_t limit) {
 
 }  // namespace
 
-Mesh parse_off(const std::string& bytes, const std::string& name, ReadReport* report) {
+Mesh parse_off(std::string_view bytes, const std::string& name, ReadReport* report) {
   TextCursor in(bytes.data(), bytes.data() + bytes.size(), name);
   std::string_view head = in.token_any();
   // "OFF", or with the prefixes of colours, normals and texture coordinates

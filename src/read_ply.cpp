@@ -96,7 +96,7 @@ struct Header {
   std::size_t body_line = 0;
 };
 
-Header parse_header(const std::string& bytes, const std::string& name) {
+Header parse_header(std::string_view bytes, const std::string& name) {
   Header h;
   const std::size_t end_pos = bytes.find("end_header");
   if (bytes.compare(0, 3, "ply") != 0) throw_input_error(name, 1, "not a PLY file: missing 'ply' magic");
@@ -189,7 +189,7 @@ Layout find_layout(const Header& h, const std::string& name) {
 // Gives the body's values one by one, whatever the encoding.
 class ValueSource {
  public:
-  ValueSource(const std::string& bytes, const Header& h, const std::string& name)
+  ValueSource(std::string_view bytes, const Header& h, const std::string& name)
       : ascii_(h.format == Header::Format::ascii),
         text_(bytes.data() + h.body_offset, bytes.data() + bytes.size(), name, h.body_line),
         binary_(bytes.data() + h.body_offset, bytes.data() + bytes.size(), h.format == Header::Format::big, name) {}
@@ -216,7 +216,7 @@ class ValueSource {
 
 }  // namespace
 
-Mesh parse_ply(const std::string& bytes, const std::string& name, ReadReport* report) {
+Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* report) {
   const Header h = parse_header(bytes, name);
   const Layout l = find_layout(h, name);
   if (h.format != Header::Format::ascii) {

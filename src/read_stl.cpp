@@ -49,7 +49,7 @@ std::uint32_t read_le32(const char* p) {
 
 float read_le_float(const char* p) { return std::bit_cast<float>(read_le32(p)); }
 
-bool looks_ascii(const std::string& bytes) {
+bool looks_ascii(std::string_view bytes) {
   std::size_t i = 0;
   while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) ++i;
   if (bytes.compare(i, 5, "solid") != 0) return false;
@@ -61,7 +61,7 @@ bool looks_ascii(const std::string& bytes) {
   return true;
 }
 
-Mesh parse_binary(const std::string& bytes, const std::string& name, ReadReport* report) {
+Mesh parse_binary(std::string_view bytes, const std::string& name, ReadReport* report) {
   if (bytes.size() < 84) throw_input_error(name, 0, "truncated file: binary STL shorter than its 84-byte header");
   const std::uint32_t n = read_le32(bytes.data() + 80);
   if (84 + 50ull * n > bytes.size())
@@ -84,7 +84,7 @@ Mesh parse_binary(const std::string& bytes, const std::string& name, ReadReport*
   return builder.finish(report);
 }
 
-Mesh parse_ascii(const std::string& bytes, const std::string& name, ReadReport* report) {
+Mesh parse_ascii(std::string_view bytes, const std::string& name, ReadReport* report) {
   TextCursor in(bytes.data(), bytes.data() + bytes.size(), name);
   MeshBuilder builder(name);
   Welder welder(builder, bytes.size() / 40);
@@ -120,7 +120,7 @@ Mesh parse_ascii(const std::string& bytes, const std::string& name, ReadReport* 
 
 }  // namespace
 
-Mesh parse_stl(const std::string& bytes, const std::string& name, ReadReport* report) {
+Mesh parse_stl(std::string_view bytes, const std::string& name, ReadReport* report) {
   return looks_ascii(bytes) ? parse_ascii(bytes, name, report) : parse_binary(bytes, name, report);
 }
 

@@ -5,6 +5,11 @@
 #include <fast_float/fast_float.h>
 #include <memory>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "reading_detail.hpp"
 
 namespace tpdm {
@@ -94,7 +99,7 @@ MeshFormat format_from_path(const std::string& path) {
                     "unknown mesh format '" + ext + "' (expected .off, .obj, .ply or .stl)");
 }
 
-Mesh parse_mesh(const std::string& bytes, MeshFormat format, const std::string& name, ReadReport* report) {
+Mesh parse_mesh(std::string_view bytes, MeshFormat format, const std::string& name, ReadReport* report) {
   switch (format) {
     case MeshFormat::off: return detail::parse_off(bytes, name, report);
     case MeshFormat::obj: return detail::parse_obj(bytes, name, report);
@@ -104,10 +109,48 @@ Mesh parse_mesh(const std::string& bytes, MeshFormat format, const std::string& 
   throw Error(ErrorCode::internal, "unknown mesh format");
 }
 
+namespace {
+
+// A regular file mapped in memory, read ahead in one call (MAP_POPULATE):
+// no copy of the bytes and no page fault per page.
+class MappedFile {
+ public:
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  explicit MappedFile(int fd, std::size_t size) : size_(size) {
+    void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (p != MAP_FAILED) data_ = static_cast<const char*>(p);
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(const_cast<char*>(data_), size_);
+  }
+  bool ok() const { return data_ != nullptr; }
+  std::string_view bytes() const { return {data_, size_}; }
+
+ private:
+  const char* data_ = nullptr;
+  std::size_t size_;
+};
+
+}  // namespace
+
 Mesh read_mesh(const std::string& path, ReadReport* report) {
   const MeshFormat format = format_from_path(path);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw_input_error(path, 0, "cannot open file (missing or unreadable)");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw_input_error(path, 0, "cannot open file (missing or unreadable)");
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(::fdopen(fd, "rb"), &std::fclose);
+  if (!file) {
+    ::close(fd);
+    throw_input_error(path, 0, "cannot open file (missing or unreadable)");
+  }
+  struct stat st {};
+  const bool have_stat = ::fstat(fd, &st) == 0;
+  if (have_stat && S_ISDIR(st.st_mode)) throw_input_error(path, 0, "read error (is it a directory?)");
+  if (have_stat && S_ISREG(st.st_mode) && st.st_size > 0) {
+    const MappedFile map(fd, static_cast<std::size_t>(st.st_size));
+    if (map.ok()) return parse_mesh(map.bytes(), format, path, report);
+  }
+  // Pipes, empty files, or no mapping: read it whole.
   std::string bytes;
   char buffer[1 << 16];
   std::size_t n;

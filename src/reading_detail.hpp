@@ -110,9 +110,9 @@ class MeshBuilder {
   std::size_t polygons_ = 0;
 };
 
-Mesh parse_off(const std::string& bytes, const std::string& name, ReadReport* report);
-Mesh parse_obj(const std::string& bytes, const std::string& name, ReadReport* report);
-Mesh parse_ply(const std::string& bytes, const std::string& name, ReadReport* report);
-Mesh parse_stl(const std::string& bytes, const std::string& name, ReadReport* report);
+Mesh parse_off(std::string_view bytes, const std::string& name, ReadReport* report);
+Mesh parse_obj(std::string_view bytes, const std::string& name, ReadReport* report);
+Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* report);
+Mesh parse_stl(std::string_view bytes, const std::string& name, ReadReport* report);
 
 }  // namespace tpdm::detail

@@ -3,7 +3,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <random>
+#include <thread>
+
+#include <sys/stat.h>
 
 #include "test_helpers.hpp"
 #include "tpdm/compare.hpp"
@@ -203,6 +207,38 @@ TEST(ReadingErrors, IndicesOutOfRangeAndShortFaces) {
                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
                      ":13: face 0: vertex index 7 out of range", "");
+}
+
+TEST(Reading, PipeIsReadLikeAFile) {
+  // Regular files are mapped in memory; a pipe is read through, with the same result.
+  TempDir dir;
+  const std::string text = "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0.5\n3 0 1 2\n3 1 3 2\n";
+  const Mesh from_file = read_mesh(dir.write("a.off", text));
+  const std::string fifo = dir.file("p.off");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] {
+    std::FILE* f = std::fopen(fifo.c_str(), "wb");
+    if (!f) return;
+    std::fwrite(text.data(), 1, text.size(), f);
+    std::fclose(f);
+  });
+  const Mesh from_pipe = read_mesh(fifo);
+  writer.join();
+  EXPECT_EQ(from_pipe.points, from_file.points);
+  EXPECT_EQ(from_pipe.triangles, from_file.triangles);
+  EXPECT_EQ(from_file.triangles.size(), 2u);
+  // A directory is refused in one line.
+  std::filesystem::create_directories(dir.file("d.off"));
+  const auto [code, message] = [&] {
+    try {
+      read_mesh(dir.file("d.off"));
+    } catch (const Error& e) {
+      return std::pair{e.code(), std::string(e.what())};
+    }
+    return std::pair{ErrorCode::internal, std::string()};
+  }();
+  EXPECT_EQ(code, ErrorCode::bad_input);
+  EXPECT_NE(message.find("directory"), std::string::npos) << message;
 }
 
 TEST(ReadingErrors, EmptyMeshes) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tpdm/mesh.hpp"
@@ -26,7 +27,7 @@ struct ReadReport {
 Mesh read_mesh(const std::string& path, ReadReport* report = nullptr);
 
 // Parses a file already in memory; `name` is used in messages.
-Mesh parse_mesh(const std::string& bytes, MeshFormat format, const std::string& name,
+Mesh parse_mesh(std::string_view bytes, MeshFormat format, const std::string& name,
                 ReadReport* report = nullptr);
 
 // Format from the extension of `path`; throws bad_input when unknown.

@@ -11,6 +11,7 @@
 #include "tpdm/io.hpp"
 #include "tpdm/matching.hpp"
 #include "tpdm/mesh.hpp"
+#include "tpdm/huge_pages.hpp"
 #include "tpdm/parallel.hpp"
 #include "tpdm/pooling.hpp"
 #include "tpdm/psychometric.hpp"

@@ -1,0 +1,17 @@
+// Huge pages for the large arrays of million-vertex meshes. Debian's kernels
+// give transparent huge pages only to memory that asks for them (madvise);
+// glibc's malloc asks when GLIBC_TUNABLES holds glibc.malloc.hugetlb=1,
+// which it reads at start-up only. On a virtual machine a page fault per 4 KiB
+// of fresh memory costs more than reading and connecting a million-vertex mesh
+// (0.6 s -> 0.1 s for the connectivity of 1M vertices, measured; docs/choices.md).
+#pragma once
+
+namespace tpdm {
+
+// Call first in main(). Unless GLIBC_TUNABLES already names
+// glibc.malloc.hugetlb, or TPDM_NO_HUGE_PAGES is set, restarts the program
+// once (execv of /proc/self/exe, same arguments) with it added; returns
+// normally when it does not restart (not Linux, exec refused, already set).
+void restart_with_huge_pages(char** argv);
+
+}  // namespace tpdm
