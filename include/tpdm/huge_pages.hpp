@@ -1,9 +1,9 @@
 // Huge pages for the large arrays of million-vertex meshes. Debian's kernels
 // give transparent huge pages only to memory that asks for them (madvise);
 // glibc's malloc asks when GLIBC_TUNABLES holds glibc.malloc.hugetlb=1,
-// which it reads at start-up only. On a virtual machine a page fault per 4 KiB
-// of fresh memory costs more than reading and connecting a million-vertex mesh
-// (0.6 s -> 0.1 s for the connectivity of 1M vertices, measured; docs/choices.md).
+// which it reads at start-up only. On a virtual machine the page faults of
+// fresh memory, one per 4 KiB, cost seconds on million-vertex meshes (the 1M
+// compare: 11.9 s with 4 KiB pages, 8.3 s with huge pages; docs/choices.md).
 #pragma once
 
 namespace tpdm {
