@@ -62,20 +62,6 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
   BallData d;
   d.edges = edge_geometry(mesh, adj);
   d.faces = face_geometry(mesh);
-  const std::size_t nf = mesh.triangles.size();
-  d.face_edges.resize(nf);
-#pragma omp parallel for schedule(static)
-  for (std::size_t f = 0; f < nf; ++f) {
-    const Triangle& t = mesh.triangles[f];
-    for (int m = 0; m < 3; ++m) {
-      const auto ring = adj.neighbours(t[m]);
-      const auto edges = adj.neighbour_edges(t[m]);
-      const Index w = t[(m + 1) % 3];
-      std::size_t k = 0;
-      while (ring[k] != w) ++k;  // every triangle side is an edge of the adjacency
-      d.face_edges[f][m] = edges[k];
-    }
-  }
   const std::size_t nv = mesh.points.size();
   d.stars.resize(nv);
 #pragma omp parallel for schedule(static, 4096)
@@ -109,7 +95,7 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   // After the crossing edges' exit parameters are known.
   auto cut_area = [&](Index f) {
     const Triangle& tri = mesh.triangles[f];
-    const auto& fe = data.face_edges[f];
+    const Index* fe = adj.face_edge.data() + 3 * static_cast<std::size_t>(f);
     const double d2[3] = {ws.dist2[tri[0]], ws.dist2[tri[1]], ws.dist2[tri[2]]};
     const double exit[3] = {ws.edge_exit[fe[0]], ws.edge_exit[fe[1]], ws.edge_exit[fe[2]]};
     return cut_triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], d2, exit,

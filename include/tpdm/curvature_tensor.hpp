@@ -67,7 +67,6 @@ struct VertexStar {
 struct BallData {
   EdgeGeometry edges;
   FaceGeometry faces;
-  std::vector<std::array<Index, 3>> face_edges;  // edge of sides (t0, t1), (t1, t2), (t2, t0)
   std::vector<VertexStar> stars;
 };
 
