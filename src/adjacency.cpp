@@ -62,7 +62,9 @@ Adjacency build_adjacency(const Mesh& mesh) {
       auto end = it;
       while (end != last && end->other == it->other) ++end;
       const std::size_t n = static_cast<std::size_t>(end - it);
-      std::array<Index, 2> faces{it->face, kNoFace};
+      // A border edge's triangle sits in the slot of its direction.
+      std::array<Index, 2> faces = it->forward ? std::array<Index, 2>{it->face, kNoFace}
+                                               : std::array<Index, 2>{kNoFace, it->face};
       EdgeKind kind = EdgeKind::border;
       if (n == 2) {
         if (it->forward != (it + 1)->forward) {
@@ -71,10 +73,11 @@ Adjacency build_adjacency(const Mesh& mesh) {
                               : std::array<Index, 2>{(it + 1)->face, it->face};
         } else {
           kind = EdgeKind::inconsistent;
-          faces[1] = (it + 1)->face;
+          faces = {it->face, (it + 1)->face};
         }
       } else if (n > 2) {
         kind = EdgeKind::non_manifold;
+        faces = {it->face, kNoFace};
       }
       const auto e = static_cast<Index>(adj.edge_vertices.size());
       for (auto h = it; h != end; ++h) adj.face_edge[3 * static_cast<std::size_t>(h->face) + h->side] = e;

@@ -148,35 +148,27 @@ double circular_segment(double z) {
 
 }  // namespace
 
-double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const double d2[3], const double exit[3],
-                              double area, const Vec3& normal, const Vec3& center, double radius) {
+double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double d2_i,
+                              double t_i, double t_j, double area, const Vec3& normal, const Vec3& center,
+                              double radius) {
   if (!(area > 0)) return 0;
   const double r2 = radius * radius;
-  const Vec3* p[3] = {&a, &b, &c};
-  const int mask = (d2[0] <= r2) | (d2[1] <= r2) << 1 | (d2[2] <= r2) << 2;
-  if (mask == 7) return area;
-  if (mask == 0) return triangle_ball_area(a, b, c, center, radius);
-  // k: the lone vertex (inside when one is, outside when two are); i, j the
-  // others. Selections rather than branches: the two cases alternate at random.
-  constexpr int kLone[8] = {0, 0, 1, 2, 2, 1, 0, 0};
-  const bool one = mask == 1 || mask == 2 || mask == 4;
-  const int k = kLone[mask], i = (k + 1) % 3, j = (k + 2) % 3;
   // The far edge i-j of a lone vertex inside must miss the disk, or the
   // boundary has more than one arc.
   {
-    const Vec3 d = *p[j] - *p[i];
-    const double dd = d.squaredNorm(), md = (*p[i] - center).dot(d);
-    if (one & (md < 0) & (md > -dd) & (d2[i] * dd - md * md < r2 * dd))
-      return triangle_ball_area(a, b, c, center, radius);
+    const Vec3 d = pj - pi;
+    const double dd = d.squaredNorm(), md = (pi - center).dot(d);
+    if (one_inside & (md < 0) & (md > -dd) & (d2_i * dd - md * md < r2 * dd))
+      return triangle_ball_area(pk, pi, pj, center, radius);
   }
-  // The exit points on the crossing edges k-i and j-k, from their ends inside.
-  const double ti = exit[k], tj = exit[j];
-  const int fi = one ? k : i, ti_ = one ? i : k, fj = one ? k : j, tj_ = one ? j : k;
-  const Vec3 X = *p[fi] + ti * (*p[ti_] - *p[fi]), Y = *p[fj] + tj * (*p[tj_] - *p[fj]);
-  const double w1 = one;
-  const double polygon = area * (w1 * (ti * tj) + (1 - w1) * (1 - (1 - ti) * (1 - tj)));
-  const Vec3& pk = *p[k];
-  const double h = (center - a).dot(normal);
+  // The exit points on the crossing edges, from their ends inside; selections
+  // rather than branches: the two cases alternate at random.
+  const Vec3 di = pi - pk, dj = pj - pk;
+  const double si = one_inside ? t_i : 1 - t_i, sj = one_inside ? t_j : 1 - t_j;
+  const Vec3 X = pk + si * di, Y = pk + sj * dj;
+  const double w1 = one_inside;
+  const double polygon = area * (w1 * (t_i * t_j) + (1 - w1) * (1 - (1 - t_i) * (1 - t_j)));
+  const double h = (center - pk).dot(normal);
   const double rho2 = r2 - h * h;
   if (!(rho2 > 0)) return polygon;
   const double segment = rho2 * circular_segment((X - Y).squaredNorm() * (0.25 / rho2));
@@ -185,7 +177,7 @@ double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const
   const Vec3 M = 0.5 * (X + Y);
   const bool centre_on_k_side = (pk - M).dot(center - M) > 0;
   // The arc lies away from a lone vertex inside, towards a lone vertex outside.
-  const double major = one != centre_on_k_side;
+  const double major = one_inside != centre_on_k_side;
   return std::clamp(polygon + segment + major * (std::numbers::pi * rho2 - 2 * segment), 0.0, area);
 }
 
@@ -195,16 +187,23 @@ double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const
   if (len == 0) return 0;
   const Vec3* p[3] = {&a, &b, &c};
   const double r2 = radius * radius;
-  double d2[3], exit[3];
+  double d2[3];
   for (int m = 0; m < 3; ++m) d2[m] = (*p[m] - center).squaredNorm();
-  for (int m = 0; m < 3; ++m) {
-    const int q = (m + 1) % 3;
-    const bool from_m = d2[m] <= r2;  // only crossing edges are read
-    const Vec3& from = from_m ? *p[m] : *p[q];
-    const Vec3 d = (from_m ? *p[q] : *p[m]) - from;
-    exit[m] = exit_parameter((from - center).dot(d), d.squaredNorm(), (from_m ? d2[m] : d2[q]) - r2);
-  }
-  return cut_triangle_ball_area(a, b, c, d2, exit, 0.5 * len, n / len, center, radius);
+  const int mask = (d2[0] <= r2) | (d2[1] <= r2) << 1 | (d2[2] <= r2) << 2;
+  if (mask == 7) return 0.5 * len;
+  if (mask == 0) return triangle_ball_area(a, b, c, center, radius);
+  // The lone vertex: the one inside, or the one outside.
+  const bool one = mask == 1 || mask == 2 || mask == 4;
+  const int k = one ? (mask == 1 ? 0 : mask == 2 ? 1 : 2) : (mask == 6 ? 0 : mask == 5 ? 1 : 2);
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  // Exit parameters of edges k-i and k-j from their ends inside.
+  auto exit_from = [&](int from, int to) {
+    const Vec3 d = *p[to] - *p[from];
+    return exit_parameter((*p[from] - center).dot(d), d.squaredNorm(), d2[from] - r2);
+  };
+  const double t_i = one ? exit_from(k, i) : exit_from(i, k);
+  const double t_j = one ? exit_from(k, j) : exit_from(j, k);
+  return cut_triangle_ball_area(*p[k], *p[i], *p[j], one, d2[i], t_i, t_j, 0.5 * len, n / len, center, radius);
 }
 
 double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, double radius) {

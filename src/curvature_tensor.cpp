@@ -4,6 +4,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
 
 #include "tpdm/error.hpp"
 
@@ -70,9 +73,11 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
     for (double& x : st.tensor) x = 0;
     st.area = 0;
     st.on_border = false;
+    st.regular = true;
     for (Index e : adj.neighbour_edges(static_cast<Index>(v))) {
       const EdgeData& ed = d.edges[e];
       st.on_border |= adj.edge_kind[e] == EdgeKind::border;
+      st.regular &= adj.edge_kind[e] == EdgeKind::interior || adj.edge_kind[e] == EdgeKind::border;
       const double s = 0.5 * ed.beta * ed.length;
       const Vec3& u = ed.direction;
       st.tensor[0] += s * u[0] * u[0];
@@ -87,88 +92,132 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
   return d;
 }
 
+namespace {
+constexpr int kNext[3] = {1, 2, 0};
+// The lone vertex of a triangle by the mask of its vertices inside: the one
+// inside when one is, the one outside when two are.
+constexpr std::uint8_t kLone[8] = {0, 0, 1, 2, 2, 1, 0, 0};
+}  // namespace
+
+BallWorkspace::BallWorkspace(std::size_t vertices, std::size_t edges)
+    : stamp(static_cast<std::uint32_t*>(std::calloc(std::max<std::size_t>(vertices, 1), sizeof(std::uint32_t)))),
+      dist2(new double[std::max<std::size_t>(vertices, 1)]),
+      edge_exit(new double[std::max<std::size_t>(edges, 1)]),
+      queue(256),
+      crossing(256),
+      cut(256),
+      vertices(vertices) {
+  if (!stamp) throw std::bad_alloc();
+}
+
 BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const BallData& data, Index v,
                                double radius, BallWorkspace& ws, bool compensate_borders) {
   const Vec3& c = mesh.points[v];
+  const Vec3* points = mesh.points.data();
   const double r2 = radius * radius;
-  const std::uint32_t in_mark = 2 * (v + 1), out_mark = in_mark + 1;
-  // After the crossing edges' exit parameters are known.
-  auto cut_area = [&](Index f) {
+  std::uint32_t* stamp = ws.stamp.get();
+  if (ws.mark > std::numeric_limits<std::uint32_t>::max() - 4) {
+    std::fill_n(stamp, ws.vertices, 0u);
+    ws.mark = 0;
+  }
+  ws.mark += 2;
+  const std::uint32_t in_mark = ws.mark, out_mark = in_mark + 1;
+  double* dist2 = ws.dist2.get();
+  // Area of a cut triangle inside the ball, once the crossing edges' exit
+  // parameters are known.
+  auto cut_area = [&](const BallWorkspace::Cut& cut) {
+    const Triangle& tri = mesh.triangles[cut.face];
+    const Index* fe = adj.face_edge.data() + 3 * static_cast<std::size_t>(cut.face);
+    const int k = cut.lone, i = kNext[k], j = kNext[i];
+    return cut_triangle_ball_area(points[tri[k]], points[tri[i]], points[tri[j]], cut.one_inside, dist2[tri[i]],
+                                  ws.edge_exit[fe[k]], ws.edge_exit[fe[j]], data.faces.area[cut.face],
+                                  data.faces.normal[cut.face], c, radius);
+  };
+  // The same for any triangle with a vertex inside (border strips).
+  auto face_area = [&](Index f) {
     const Triangle& tri = mesh.triangles[f];
-    const Index* fe = adj.face_edge.data() + 3 * static_cast<std::size_t>(f);
-    const double d2[3] = {ws.dist2[tri[0]], ws.dist2[tri[1]], ws.dist2[tri[2]]};
-    const double exit[3] = {ws.edge_exit[fe[0]], ws.edge_exit[fe[1]], ws.edge_exit[fe[2]]};
-    return cut_triangle_ball_area(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]], d2, exit,
-                                  data.faces.area[f], data.faces.normal[f], c, radius);
+    const int mask = (dist2[tri[0]] <= r2) | (dist2[tri[1]] <= r2) << 1 | (dist2[tri[2]] <= r2) << 2;
+    if (mask == 7) return data.faces.area[f];
+    const bool one = mask == 1 || mask == 2 || mask == 4;
+    return cut_area({f, kLone[mask], one});
   };
   // Symmetric accumulator: xx, yy, zz, xy, xz, yz.
   double t[6] = {0, 0, 0, 0, 0, 0};
   double area = 0;
-  ws.queue.clear();
+  std::size_t inside_count = 0, crossing_count = 0, cut_count = 0;
   ws.border.clear();
-  ws.crossing.clear();
-  ws.cut.clear();
-  ws.queue.push_back(v);
-  ws.stamp[v] = in_mark;
-  ws.dist2[v] = 0;
-  for (std::size_t qi = 0; qi < ws.queue.size(); ++qi) {
+  ws.queue[inside_count++] = v;
+  stamp[v] = in_mark;
+  dist2[v] = 0;
+  for (std::size_t qi = 0; qi < inside_count; ++qi) {
     const Index u = ws.queue[qi];
     // Every vertex inside brings its star: half of each edge, a third of each triangle.
     const VertexStar& st = data.stars[u];
     for (int k = 0; k < 6; ++k) t[k] += st.tensor[k];
     area += st.area;
-    const auto ring = adj.neighbours(u);
-    const auto ring_edges = adj.neighbour_edges(u);
-    bool frontier = false;
-    for (std::size_t k = 0; k < ring.size(); ++k) {
+    const Index ring_begin = adj.ring_offset[u], ring_end = adj.ring_offset[u + 1];
+    const std::size_t degree = ring_end - ring_begin;
+    if (inside_count + degree > ws.queue.size()) ws.queue.resize(2 * (inside_count + degree));
+    if (crossing_count + degree > ws.crossing.size()) ws.crossing.resize(2 * (crossing_count + degree));
+    Index* queue = ws.queue.data();
+    BallWorkspace::Crossing* crossing = ws.crossing.data();
+    const Index regular = st.regular;
+    for (Index k = ring_begin; k < ring_end; ++k) {
       // Inside test, once per vertex and ball; vertices found inside join the walk.
-      const Index w = ring[k];
-      const std::uint32_t s = ws.stamp[w];
+      const Index w = adj.ring_vertex[k];
+      const std::uint32_t s = stamp[w];
       if (s == in_mark) continue;
       if (s != out_mark) {
-        const double d2 = (mesh.points[w] - c).squaredNorm();
-        ws.dist2[w] = d2;
+        const double d2 = (points[w] - c).squaredNorm();
+        dist2[w] = d2;
         if (d2 <= r2) {
-          ws.stamp[w] = in_mark;
-          ws.queue.push_back(w);
+          stamp[w] = in_mark;
+          queue[inside_count++] = w;
           continue;
         }
-        ws.stamp[w] = out_mark;
+        stamp[w] = out_mark;
       }
-      // Edge u-w leaves the ball: its term counts from u to the sphere, not half.
-      frontier = true;
-      ws.crossing.push_back({u, w, ring_edges[k]});
+      // Edge u-w leaves the ball.
+      crossing[crossing_count++] = {u, w, adj.ring_edge[k], regular};
+    }
+    if (!regular) {
+      // Around a non-manifold or inconsistent edge, the triangles the sphere
+      // cuts are found from u's own: u owns a cut triangle whose side
+      // leaving the ball starts at u (see below).
+      for (Index f : adj.faces(u)) {
+        const Triangle& tri = mesh.triangles[f];
+        int mask = 0, owns = 0;
+        for (int k = 0; k < 3; ++k) {
+          mask |= (stamp[tri[k]] == in_mark) << k;
+          owns |= tri[k] == u && stamp[tri[kNext[k]]] != in_mark;
+        }
+        if (!owns) continue;
+        if (cut_count == ws.cut.size()) ws.cut.resize(2 * cut_count);
+        ws.cut[cut_count++] = {f, kLone[mask], mask == 1 || mask == 2 || mask == 4};
+      }
     }
     if (st.on_border && compensate_borders) {
-      for (std::size_t k = 0; k < ring.size(); ++k) {
-        const Index w = ring[k];
-        if (adj.edge_kind[ring_edges[k]] != EdgeKind::border || (ws.stamp[w] == in_mark && w < u)) continue;
+      for (Index k = ring_begin; k < ring_end; ++k) {
+        const Index w = adj.ring_vertex[k], e = adj.ring_edge[k];
+        if (adj.edge_kind[e] != EdgeKind::border || (stamp[w] == in_mark && w < u)) continue;
         // Area without dihedral angle along this edge: the half-height strip of its triangle.
-        ws.border.push_back({data.edges[ring_edges[k]].direction, adj.edge_faces[ring_edges[k]][0], 0.0});
+        const auto& faces = adj.edge_faces[e];
+        ws.border.push_back({data.edges[e].direction, faces[0] != kNoFace ? faces[0] : faces[1], 0.0});
       }
-    }
-    if (!frontier) continue;
-    for (Index f : adj.faces(u)) {
-      // A triangle the sphere cuts: its exact part in place of the thirds its
-      // vertices inside brought, once, from its smallest-index vertex inside.
-      const Triangle& tri = mesh.triangles[f];
-      int in = 0;
-      bool first = true;
-      for (Index x : tri) {
-        const bool x_in = ws.stamp[x] == in_mark;
-        in += x_in;
-        first &= !x_in || x >= u;
-      }
-      if (in < 3 && first) ws.cut.push_back({f, static_cast<Index>(in)});
     }
   }
-  // The clipped edges and triangles, in loops of their own (no branches
-  // between them: their square roots and divisions overlap).
-  for (const auto& [u, w, e] : ws.crossing) {
-    const Vec3& pu = mesh.points[u];
-    const Vec3 d = mesh.points[w] - pu;
+  // The clipped edges, then the triangles, in loops of their own (their
+  // square roots and divisions overlap). A triangle the sphere cuts has one
+  // side that leaves the ball in its own order (inside end first): it is
+  // found from that edge, as the edge's triangle on that side, once.
+  if (cut_count + crossing_count > ws.cut.size()) ws.cut.resize(2 * (cut_count + crossing_count));
+  BallWorkspace::Cut* cut = ws.cut.data();
+  for (std::size_t i = 0; i < crossing_count; ++i) {
+    const auto [u, w, e, regular] = ws.crossing[i];
+    const Vec3& pu = points[u];
+    const Vec3 d = points[w] - pu;
     const EdgeData& ed = data.edges[e];
-    const double te = exit_parameter((pu - c).dot(d), d.squaredNorm(), ws.dist2[u] - r2);
+    const double te = exit_parameter((pu - c).dot(d), d.squaredNorm(), dist2[u] - r2);
     ws.edge_exit[e] = te;
     const double s_e = ed.beta * (te - 0.5) * ed.length;
     const Vec3& dir = ed.direction;
@@ -178,11 +227,23 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     t[3] += s_e * dir[0] * dir[1];
     t[4] += s_e * dir[0] * dir[2];
     t[5] += s_e * dir[1] * dir[2];
+    const Index f = adj.edge_faces[e][u > w];  // the side where the edge runs u -> w
+    if (!regular || f == kNoFace) continue;
+    // f runs u -> w -> x: the lone vertex is u when x is outside, w when x is inside.
+    const Triangle& tri = mesh.triangles[f];
+    const int k = (tri[1] == u) + 2 * (tri[2] == u);
+    const bool x_inside = stamp[tri[kNext[kNext[k]]]] == in_mark;
+    cut[cut_count++] = {f, static_cast<std::uint8_t>(x_inside ? kNext[k] : k), !x_inside};
   }
-  for (const auto& [f, in] : ws.cut) area += cut_area(f) - in * (data.faces.area[f] / 3.0);
+  for (std::size_t i = 0; i < cut_count; ++i) {
+    const double thirds = (cut[i].one_inside ? 1 : 2) * (data.faces.area[cut[i].face] / 3.0);
+    area += cut_area(cut[i]) - thirds;
+  }
   BallTensor out;
   out.area = area;
-  out.vertices = ws.queue.size();
+  out.vertices = inside_count;
+  // The clipped edges and triangles, in loops of their own (no branches
+  // between them: their square roots and divisions overlap).
   if (area > 0) {
     const double inv = 1.0 / area;
     out.tensor << t[0], t[3], t[4], t[3], t[1], t[5], t[4], t[5], t[2];
@@ -192,7 +253,7 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
       // divide that component by (1 - c), c capped at 1/2 (corners, lone triangles).
       // The strip along a border edge: 3/4 of its triangle's part in the ball.
       double missing = 0;
-      for (auto& item : ws.border) missing += (item.strip = kBorderStripFraction * cut_area(item.face)) * inv;
+      for (auto& item : ws.border) missing += (item.strip = kBorderStripFraction * face_area(item.face)) * inv;
       const double c = std::min(missing, kMaxBorderFraction);
       const double k = c / (missing * (1 - c));
       const Mat3 t0 = out.tensor;

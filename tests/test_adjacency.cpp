@@ -42,3 +42,29 @@ TEST(Adjacency, BordersNonManifoldAndInconsistentEdges) {
   EXPECT_EQ(c.interior, 0u);
   EXPECT_EQ(c.border, adj.edge_count() - 2);
 }
+
+TEST(Adjacency, BorderEdgeFaceSitsInTheSlotOfItsDirection) {
+  Mesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const Adjacency adj = build_adjacency(m);
+  std::size_t borders = 0;
+  for (std::size_t e = 0; e < adj.edge_count(); ++e) {
+    const auto [a, b] = adj.edge_vertices[e];
+    for (int slot = 0; slot < 2; ++slot) {
+      const Index f = adj.edge_faces[e][slot];
+      if (f == kNoFace) continue;
+      const Triangle& t = m.triangles[f];
+      // Slot 0 runs a -> b, slot 1 runs b -> a.
+      const Index from = slot == 0 ? a : b, to = slot == 0 ? b : a;
+      bool runs = false;
+      for (int k = 0; k < 3; ++k) runs |= t[k] == from && t[(k + 1) % 3] == to;
+      EXPECT_TRUE(runs) << "edge " << a << "-" << b << " slot " << slot;
+    }
+    if (adj.edge_kind[e] == EdgeKind::border) {
+      ++borders;
+      EXPECT_NE(adj.edge_faces[e][0] == kNoFace, adj.edge_faces[e][1] == kNoFace);
+    }
+  }
+  EXPECT_EQ(borders, 4u);
+}

@@ -155,6 +155,70 @@ TEST(Curvature, BallInsideTheOneRingMatchesEquationOneByHand) {
   EXPECT_LT((b.tensor - expected).norm(), 1e-12 * expected.norm());
 }
 
+// Eq. 1 evaluated directly: the walked set (vertices inside the sphere,
+// connected to v through such vertices), every edge that touches it clipped
+// to the ball, every triangle that touches it clipped to the ball.
+BallTensor ball_by_brute_force(const Mesh& m, const Adjacency& adj, Index v, double r) {
+  const Vec3 c = m.points[v];
+  std::vector<char> in(m.points.size(), 0);
+  std::vector<Index> stack{v};
+  in[v] = 1;
+  while (!stack.empty()) {
+    const Index u = stack.back();
+    stack.pop_back();
+    for (Index w : adj.neighbours(u))
+      if (!in[w] && (m.points[w] - c).squaredNorm() <= r * r) {
+        in[w] = 1;
+        stack.push_back(w);
+      }
+  }
+  const EdgeGeometry edges = edge_geometry(m, adj);
+  BallTensor b;
+  for (std::size_t e = 0; e < adj.edge_count(); ++e) {
+    const auto [x, y] = adj.edge_vertices[e];
+    if (!in[x] && !in[y]) continue;
+    const Vec3 d = edges[e].direction;
+    b.tensor += edges[e].beta * segment_ball_length(m.points[x], m.points[y], c, r) * d * d.transpose();
+  }
+  for (const Triangle& t : m.triangles)
+    if (in[t[0]] || in[t[1]] || in[t[2]]) b.area += triangle_ball_area(m.points[t[0]], m.points[t[1]], m.points[t[2]], c, r);
+  b.tensor /= b.area;
+  for (char x : in) b.vertices += x;
+  return b;
+}
+
+TEST(Curvature, BallWalkMatchesEquationOneOnClosedOpenAndDefectiveMeshes) {
+  // Closed (every edge interior), open (border edges: triangles on one side
+  // only), and defective: a flipped triangle (three inconsistent edges) and
+  // a fin on another edge (non-manifold), where the walk finds the cut
+  // triangles around the vertices concerned from their own triangles.
+  Mesh defective = icosphere(1.0, 3);
+  std::swap(defective.triangles[0][1], defective.triangles[0][2]);
+  const Triangle& t = defective.triangles[100];
+  const Vec3 mid = 0.5 * (defective.points[t[0]] + defective.points[t[1]]);
+  defective.points.push_back(1.4 * mid);
+  defective.triangles.push_back({t[0], t[1], static_cast<Index>(defective.points.size() - 1)});
+  const Adjacency defective_adj = build_adjacency(defective);
+  ASSERT_EQ(count_edges(defective_adj).inconsistent, 3u);
+  ASSERT_EQ(count_edges(defective_adj).non_manifold, 1u);
+  const Mesh meshes[] = {icosphere(1.0, 3), hemisphere(1.0, 10, 24), defective};
+  for (const Mesh& m : meshes) {
+    const Adjacency adj = build_adjacency(m);
+    const BallData data = ball_data(m, adj);
+    BallWorkspace ws(m.points.size(), adj.edge_count());
+    for (double r : {0.1234, 0.2517, 0.5071}) {
+      for (Index v = 0; v < m.points.size(); v += 7) {
+        const BallTensor walk = curvature_tensor_at(m, adj, data, v, r, ws, false);
+        const BallTensor direct = ball_by_brute_force(m, adj, v, r);
+        ASSERT_EQ(walk.vertices, direct.vertices) << "vertex " << v << " r " << r;
+        EXPECT_NEAR(walk.area, direct.area, 1e-12 * direct.area) << "vertex " << v << " r " << r;
+        EXPECT_LT((walk.tensor - direct.tensor).norm(), 1e-10 * (1 + direct.tensor.norm()))
+            << "vertex " << v << " r " << r;
+      }
+    }
+  }
+}
+
 TEST(Curvature, ConvexRoofHasPositiveDihedralAngle) {
   const Vec3 a(0, 0, 0), b(1, 0, 0), c1(0.5, 1, -0.2), c2(0.5, -1, -0.2);
   EXPECT_GT(dihedral_angle(a, b, c1, c2), 0);

@@ -19,9 +19,10 @@ inline constexpr Index kNoFace = static_cast<Index>(-1);
 enum class EdgeKind : std::uint8_t { interior, border, non_manifold, inconsistent };
 
 struct Adjacency {
-  // Edge e joins edge_vertices[e][0] < edge_vertices[e][1]. For interior
-  // edges, edge_faces[e][0] is the triangle that runs from the smaller to the
-  // larger vertex; otherwise the second entry may be kNoFace.
+  // Edge e joins edge_vertices[e][0] < edge_vertices[e][1]. For interior and
+  // border edges, edge_faces[e][0] is the triangle that runs from the smaller
+  // to the larger vertex and edge_faces[e][1] the one that runs back (kNoFace
+  // where there is none); for the other kinds, two of their triangles.
   std::vector<std::array<Index, 2>> edge_vertices;
   std::vector<std::array<Index, 2>> edge_faces;
   std::vector<EdgeKind> edge_kind;

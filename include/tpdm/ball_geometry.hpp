@@ -27,20 +27,21 @@ inline double exit_parameter(double b, double a, double c) {
   return std::clamp(t, 0.0, 1.0);
 }
 
-// Area inside the ball of a triangle (a, b, c) that the sphere cuts, with one
-// or two vertices inside; d2 are the vertices' squared distances to the
-// centre (the same numbers that decided which are inside), exit[m] the exit
-// parameter of edge (m, m+1) from its end inside (read for the two crossing
-// edges only), `area` and `normal` the triangle's area and unit normal. The
-// part inside is the polygon cut at the two exit points X, Y, |f| t1 t2 (one
-// vertex inside) or |f| (1 - (1 - t1)(1 - t2)) (two inside), plus the
-// circular segment between the chord XY and the arc,
+// Area inside the ball of a triangle that the sphere cuts, seen from its lone
+// vertex k: inside with the two others outside (one_inside), or outside with
+// the two others inside; (k, i, j) run in the triangle's order. t_i and t_j
+// are the exit parameters of the crossing edges k-i and k-j, each from its
+// end inside; d2_i is |p_i - centre|^2; `area` and `normal` the triangle's
+// area and unit normal. The part inside is the polygon cut at the two exit
+// points X, Y, |f| t_i t_j (one vertex inside) or |f| (1 - (1 - t_i)(1 - t_j))
+// (two inside), plus the circular segment between the chord XY and the arc,
 //   rho^2 (asin s - s sqrt(1 - s^2)),  s = |XY| / (2 rho),  rho^2 = r^2 - h^2,
 // or the disk less it when the disk's centre lies beyond the chord. Falls
-// back to triangle_ball_area where the sphere cuts the third edge too.
-double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const double d2[3], const double exit[3],
-                              double area, const Vec3& normal, const Vec3& center, double radius);
-// The same from the triangle alone (computes d2, exit, area and normal).
+// back to triangle_ball_area where the sphere cuts the far edge i-j too.
+double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double d2_i,
+                              double t_i, double t_j, double area, const Vec3& normal, const Vec3& center,
+                              double radius);
+// The same from the triangle alone, with one or two vertices inside.
 double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius);
 
 // Length of segment [p, q] inside the ball.

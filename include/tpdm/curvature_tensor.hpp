@@ -20,6 +20,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdlib>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -61,6 +63,7 @@ struct VertexStar {
   double tensor[6];       // xx, yy, zz, xy, xz, yz of sum_e beta |e| / 2 ê êᵀ
   double area;            // sum_f |f| / 3
   bool on_border;         // has a border edge
+  bool regular;           // every edge interior or border: each edge's triangle on either side is known
 };
 
 // Everything the ball walk reads, built once per mesh.
@@ -74,28 +77,37 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adjacency);
 
 // Reusable buffers of the ball walk (one per thread).
 struct BallWorkspace {
-  // stamp[u] == 2 (v + 1) when u is inside the ball of v, 2 (v + 1) + 1 when
-  // it was found outside: each distance is computed once per ball, and kept
-  // in dist2[u] (squared, to the centre).
-  std::vector<std::uint32_t> stamp;
-  std::vector<double> dist2;
-  std::vector<Index> queue;
-  std::vector<double> edge_exit;                // exit parameter of each edge leaving this ball
+  // stamp[u] == mark when u is inside the current ball, mark + 1 when it was
+  // found outside (mark grows by 2 per ball); dist2[u] is then its squared
+  // distance to the centre. Only the stamps start at zero: the rest is
+  // written before it is read.
+  struct Free {
+    void operator()(void* p) const { std::free(p); }
+  };
+  std::unique_ptr<std::uint32_t[], Free> stamp;  // calloc: zero pages without a pass
+  std::unique_ptr<double[]> dist2;
+  std::unique_ptr<double[]> edge_exit;          // exit parameter of each edge leaving this ball
+  std::vector<Index> queue;                     // vertices inside, in walk order (grown ahead)
+  struct Crossing {
+    Index inside, outside, edge, regular;  // regular: the inside end's star is (VertexStar)
+  };
+  std::vector<Crossing> crossing;               // edges leaving the ball
+  struct Cut {
+    Index face;               // a triangle the sphere cuts,
+    std::uint8_t lone;        // its lone vertex (0, 1, 2 in the triangle),
+    std::uint8_t one_inside;  // inside (the others outside) or outside
+  };
+  std::vector<Cut> cut;
   struct BorderEdge {
     Vec3 direction;
     Index face;
     double strip;  // area of the strip without dihedral angle
   };
   std::vector<BorderEdge> border;               // border edges in the ball
-  std::vector<std::array<Index, 3>> crossing;   // edges leaving the ball: inside end, outside end, edge
-  std::vector<std::array<Index, 2>> cut;        // triangles the sphere cuts: face, vertices inside
+  std::size_t vertices;
+  std::uint32_t mark = 0;
 
-  BallWorkspace(std::size_t vertices, std::size_t edges)
-      : stamp(vertices, 0), dist2(vertices, 0.0), edge_exit(edges, 0.0) {
-    queue.reserve(256);
-    crossing.reserve(256);
-    cut.reserve(256);
-  }
+  BallWorkspace(std::size_t vertices, std::size_t edges);
 };
 
 struct BallTensor {
