@@ -19,19 +19,14 @@ double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& 
   return std::atan2(e.dot(n1.cross(n2)) / e.norm(), n1.dot(n2));
 }
 
-EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adj) {
+std::vector<double> dihedral_angles(const Mesh& mesh, const Adjacency& adj) {
   const std::size_t ne = adj.edge_count();
-  EdgeGeometry g(ne);
+  std::vector<double> beta(ne);
 #pragma omp parallel for schedule(static)
   for (std::size_t e = 0; e < ne; ++e) {
-    const auto [ia, ib] = adj.edge_vertices[e];
-    const Vec3& a = mesh.points[ia];
-    const Vec3& b = mesh.points[ib];
-    const Vec3 d = b - a;
-    g[e].length = d.norm();
-    g[e].direction = d / g[e].length;
-    g[e].beta = 0;
+    beta[e] = 0;
     if (adj.edge_kind[e] != EdgeKind::interior) continue;
+    const auto [ia, ib] = adj.edge_vertices[e];
     // edge_faces[e][0] runs a->b, edge_faces[e][1] runs b->a.
     auto opposite = [&](Index f) {
       const Triangle& t = mesh.triangles[f];
@@ -39,31 +34,36 @@ EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adj) {
         if (v != ia && v != ib) return v;
       return t[0];
     };
-    g[e].beta = dihedral_angle(a, b, mesh.points[opposite(adj.edge_faces[e][0])],
-                               mesh.points[opposite(adj.edge_faces[e][1])]);
+    beta[e] = dihedral_angle(mesh.points[ia], mesh.points[ib], mesh.points[opposite(adj.edge_faces[e][0])],
+                             mesh.points[opposite(adj.edge_faces[e][1])]);
   }
-  return g;
+  return beta;
 }
 
-FaceGeometry face_geometry(const Mesh& mesh) {
+std::vector<FaceData> face_geometry(const Mesh& mesh) {
   const std::size_t nf = mesh.triangles.size();
-  FaceGeometry g;
-  g.area.resize(nf);
-  g.normal.resize(nf);
+  std::vector<FaceData> g(nf);
 #pragma omp parallel for schedule(static)
   for (std::size_t f = 0; f < nf; ++f) {
     const Triangle& t = mesh.triangles[f];
     const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
     const double len = n.norm();
-    g.area[f] = 0.5 * len;
-    g.normal[f] = len > 0 ? Vec3(n / len) : Vec3::UnitZ();
+    g[f].area = 0.5 * len;
+    g[f].normal = len > 0 ? Vec3(n / len) : Vec3::UnitZ();
   }
   return g;
 }
 
 BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
   BallData d;
-  d.edges = edge_geometry(mesh, adj);
+  d.edge_weight = dihedral_angles(mesh, adj);
+  const std::size_t ne = adj.edge_count();
+#pragma omp parallel for schedule(static)
+  for (std::size_t e = 0; e < ne; ++e) {
+    const auto [a, b] = adj.edge_vertices[e];
+    const double length = (mesh.points[b] - mesh.points[a]).norm();
+    d.edge_weight[e] = length > 0 ? d.edge_weight[e] / length : 0.0;
+  }
   d.faces = face_geometry(mesh);
   const std::size_t nv = mesh.points.size();
   d.stars.resize(nv);
@@ -74,12 +74,14 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
     st.area = 0;
     st.on_border = false;
     st.regular = true;
-    for (Index e : adj.neighbour_edges(static_cast<Index>(v))) {
-      const EdgeData& ed = d.edges[e];
+    const auto ring = adj.neighbours(static_cast<Index>(v));
+    const auto ring_edges = adj.neighbour_edges(static_cast<Index>(v));
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const Index e = ring_edges[k];
       st.on_border |= adj.edge_kind[e] == EdgeKind::border;
       st.regular &= adj.edge_kind[e] == EdgeKind::interior || adj.edge_kind[e] == EdgeKind::border;
-      const double s = 0.5 * ed.beta * ed.length;
-      const Vec3& u = ed.direction;
+      const double s = 0.5 * d.edge_weight[e];
+      const Vec3 u = mesh.points[ring[k]] - mesh.points[v];
       st.tensor[0] += s * u[0] * u[0];
       st.tensor[1] += s * u[1] * u[1];
       st.tensor[2] += s * u[2] * u[2];
@@ -87,7 +89,7 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
       st.tensor[4] += s * u[0] * u[2];
       st.tensor[5] += s * u[1] * u[2];
     }
-    for (Index f : adj.faces(static_cast<Index>(v))) st.area += d.faces.area[f] / 3.0;
+    for (Index f : adj.faces(static_cast<Index>(v))) st.area += d.faces[f].area / 3.0;
   }
   return d;
 }
@@ -130,14 +132,14 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     const Index* fe = adj.face_edge.data() + 3 * static_cast<std::size_t>(cut.face);
     const int k = cut.lone, i = kNext[k], j = kNext[i];
     return cut_triangle_ball_area(points[tri[k]], points[tri[i]], points[tri[j]], cut.one_inside, dist2[tri[i]],
-                                  ws.edge_exit[fe[k]], ws.edge_exit[fe[j]], data.faces.area[cut.face],
-                                  data.faces.normal[cut.face], c, radius);
+                                  ws.edge_exit[fe[k]], ws.edge_exit[fe[j]], data.faces[cut.face].area,
+                                  data.faces[cut.face].normal, c, radius);
   };
   // The same for any triangle with a vertex inside (border strips).
   auto face_area = [&](Index f) {
     const Triangle& tri = mesh.triangles[f];
     const int mask = (dist2[tri[0]] <= r2) | (dist2[tri[1]] <= r2) << 1 | (dist2[tri[2]] <= r2) << 2;
-    if (mask == 7) return data.faces.area[f];
+    if (mask == 7) return data.faces[f].area;
     const bool one = mask == 1 || mask == 2 || mask == 4;
     return cut_area({f, kLone[mask], one});
   };
@@ -202,7 +204,7 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
         if (adj.edge_kind[e] != EdgeKind::border || (stamp[w] == in_mark && w < u)) continue;
         // Area without dihedral angle along this edge: the half-height strip of its triangle.
         const auto& faces = adj.edge_faces[e];
-        ws.border.push_back({data.edges[e].direction, faces[0] != kNoFace ? faces[0] : faces[1], 0.0});
+        ws.border.push_back({(points[w] - points[u]).normalized(), faces[0] != kNoFace ? faces[0] : faces[1], 0.0});
       }
     }
   }
@@ -216,17 +218,15 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     const auto [u, w, e, regular] = ws.crossing[i];
     const Vec3& pu = points[u];
     const Vec3 d = points[w] - pu;
-    const EdgeData& ed = data.edges[e];
     const double te = exit_parameter((pu - c).dot(d), d.squaredNorm(), dist2[u] - r2);
     ws.edge_exit[e] = te;
-    const double s_e = ed.beta * (te - 0.5) * ed.length;
-    const Vec3& dir = ed.direction;
-    t[0] += s_e * dir[0] * dir[0];
-    t[1] += s_e * dir[1] * dir[1];
-    t[2] += s_e * dir[2] * dir[2];
-    t[3] += s_e * dir[0] * dir[1];
-    t[4] += s_e * dir[0] * dir[2];
-    t[5] += s_e * dir[1] * dir[2];
+    const double s_e = (te - 0.5) * data.edge_weight[e];
+    t[0] += s_e * d[0] * d[0];
+    t[1] += s_e * d[1] * d[1];
+    t[2] += s_e * d[2] * d[2];
+    t[3] += s_e * d[0] * d[1];
+    t[4] += s_e * d[0] * d[2];
+    t[5] += s_e * d[1] * d[2];
     const Index f = adj.edge_faces[e][u > w];  // the side where the edge runs u -> w
     if (!regular || f == kNoFace) continue;
     // f runs u -> w -> x: the lone vertex is u when x is outside, w when x is inside.
@@ -236,7 +236,7 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     cut[cut_count++] = {f, static_cast<std::uint8_t>(x_inside ? kNext[k] : k), !x_inside};
   }
   for (std::size_t i = 0; i < cut_count; ++i) {
-    const double thirds = (cut[i].one_inside ? 1 : 2) * (data.faces.area[cut[i].face] / 3.0);
+    const double thirds = (cut[i].one_inside ? 1 : 2) * (data.faces[cut[i].face].area / 3.0);
     area += cut_area(cut[i]) - thirds;
   }
   BallTensor out;

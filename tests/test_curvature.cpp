@@ -172,13 +172,13 @@ BallTensor ball_by_brute_force(const Mesh& m, const Adjacency& adj, Index v, dou
         stack.push_back(w);
       }
   }
-  const EdgeGeometry edges = edge_geometry(m, adj);
+  const std::vector<double> beta = dihedral_angles(m, adj);
   BallTensor b;
   for (std::size_t e = 0; e < adj.edge_count(); ++e) {
     const auto [x, y] = adj.edge_vertices[e];
     if (!in[x] && !in[y]) continue;
-    const Vec3 d = edges[e].direction;
-    b.tensor += edges[e].beta * segment_ball_length(m.points[x], m.points[y], c, r) * d * d.transpose();
+    const Vec3 d = (m.points[y] - m.points[x]).normalized();
+    b.tensor += beta[e] * segment_ball_length(m.points[x], m.points[y], c, r) * d * d.transpose();
   }
   for (const Triangle& t : m.triangles)
     if (in[t[0]] || in[t[1]] || in[t[2]]) b.area += triangle_ball_area(m.points[t[0]], m.points[t[1]], m.points[t[2]], c, r);

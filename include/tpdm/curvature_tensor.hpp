@@ -33,34 +33,28 @@ namespace tpdm {
 
 using Mat3 = Eigen::Matrix3d;
 
-// Per-edge data of eq. 1, one record per edge (read together in the walk).
-struct EdgeData {
-  Vec3 direction;  // unit, from edge_vertices[e][0] to edge_vertices[e][1]
-  double beta;     // signed dihedral angle (0 without one)
-  double length;
-};
-using EdgeGeometry = std::vector<EdgeData>;
-
-EdgeGeometry edge_geometry(const Mesh& mesh, const Adjacency& adjacency);
+// Signed dihedral angle beta(e) of every edge (0 where the edge is not
+// interior), from the triangles on either side.
+std::vector<double> dihedral_angles(const Mesh& mesh, const Adjacency& adjacency);
 
 // Signed dihedral angle at an edge a->b between triangle (a, b, c1) and
 // triangle (b, a, c2), in (-pi, pi]; the atan2 form.
 double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2);
 
-// Per-triangle data: area and unit normal, for the exact clipping by the ball.
-struct FaceGeometry {
-  std::vector<double> area;
-  std::vector<Vec3> normal;
+// Per-triangle data for the exact clipping by the ball: unit normal and
+// area, one record per triangle (read together in the walk).
+struct FaceData {
+  Vec3 normal;
+  double area;
 };
-
-FaceGeometry face_geometry(const Mesh& mesh);
+std::vector<FaceData> face_geometry(const Mesh& mesh);
 
 // What a vertex brings to every ball that holds it: half of each incident
 // edge's term of eq. 1, a third of each incident triangle's area. The walk
 // adds these sums for every vertex inside and then corrects, at the
 // frontier, the edges and triangles that the sphere cuts.
 struct VertexStar {
-  double tensor[6];       // xx, yy, zz, xy, xz, yz of sum_e beta |e| / 2 ê êᵀ
+  double tensor[6];       // xx, yy, zz, xy, xz, yz of sum_e beta |e| / 2 ê êᵀ = beta / |e| / 2 d dᵀ
   double area;            // sum_f |f| / 3
   bool on_border;         // has a border edge
   bool regular;           // every edge interior or border: each edge's triangle on either side is known
@@ -68,8 +62,10 @@ struct VertexStar {
 
 // Everything the ball walk reads, built once per mesh.
 struct BallData {
-  EdgeGeometry edges;
-  FaceGeometry faces;
+  // beta(e) / |e|: an edge's term of eq. 1 clipped to a fraction s of its
+  // length is s beta(e) / |e| d dᵀ, d = the edge's vector (either way).
+  std::vector<double> edge_weight;
+  std::vector<FaceData> faces;
   std::vector<VertexStar> stars;
 };
 
