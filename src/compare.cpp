@@ -184,8 +184,9 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
   res.ltpdm = local_perceptual_distances(distorted, ref_field, dist_field, matches, weight, res.epsilon, used);
   res.seconds.distance = since(t);
 
-  // Sec. 4.1: vertices that a self-comparison already projects onto another component.
-  if (o.fix_components) {
+  // Sec. 4.1: vertices that a self-comparison already projects onto another
+  // component (none when there is one component).
+  if (o.fix_components && component_count(ref_adj, used) > 1) {
     stage("touching components", 5);
     t = Clock::now();
     const SurfaceIndex self(reference);

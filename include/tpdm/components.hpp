@@ -13,6 +13,11 @@
 
 namespace tpdm {
 
+// Number of connected components among the vertices that triangles use
+// (`used`): with one, no vertex can project onto another component, and the
+// self-comparison is skipped.
+std::size_t component_count(const Adjacency& adjacency, std::span<const std::uint8_t> used);
+
 // flags[i] = 1 where self_ltpdm[i] != 0.
 std::vector<std::uint8_t> misprojected_vertices(std::span<const double> self_ltpdm);
 
