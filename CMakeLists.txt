@@ -59,8 +59,9 @@ target_link_libraries(tpdm
   PUBLIC Eigen3::Eigen
   PRIVATE embree FastFloat::fast_float OpenMP::OpenMP_CXX meshoptimizer::meshoptimizer)
 target_include_directories(tpdm PRIVATE ${EMBREE_INCLUDE_DIRS})
-# errno is never read: sqrt compiles to one instruction.
-target_compile_options(tpdm PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
+# errno is never read: sqrt compiles to one instruction; floating-point traps are
+# never enabled: selections without branches vectorise. Neither changes a value.
+target_compile_options(tpdm PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno -fno-trapping-math)
 
 add_executable(tpdm_cli apps/tpdm.cpp apps/commands.cpp)
 set_target_properties(tpdm_cli PROPERTIES OUTPUT_NAME tpdm)

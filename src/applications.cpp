@@ -38,7 +38,7 @@ CalibrationResult calibrate(const Mesh& reference, const CalibrationOptions& o) 
   CalibrationResult best;
   double best_gap = std::numeric_limits<double>::infinity();
   // Strength s in [lo, hi]; score increases with s after this mapping.
-  double lo, hi;
+  double lo = 0, hi = 0;  // set by the switch below
   bool integer = false;
   DistortionStep step = o.base;
   switch (o.distortion) {

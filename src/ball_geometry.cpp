@@ -133,52 +133,126 @@ constexpr std::array<double, kSegmentTerms> segment_coefficients() {
 }
 constexpr auto kSegment = segment_coefficients();
 
-// g(s) for s^2 = z: the polynomial in Estrin's form (short dependency chains).
-double circular_segment(double z) {
-  if (z <= kSeriesLimit) {
-    const auto& c = kSegment;
-    const double z2 = z * z, z4 = z2 * z2;
-    const double p = (c[0] + c[1] * z) + z2 * (c[2] + c[3] * z) +
-                     z4 * ((c[4] + c[5] * z) + z2 * (c[6] + c[7] * z) + z4 * c[8]);
-    return p * z * std::sqrt(z);
-  }
+// g(s) for s^2 = z <= 1/64: the polynomial in Estrin's form (short dependency chains).
+inline double segment_series(double z) {
+  const auto& c = kSegment;
+  const double z2 = z * z, z4 = z2 * z2;
+  const double p = (c[0] + c[1] * z) + z2 * (c[2] + c[3] * z) +
+                   z4 * ((c[4] + c[5] * z) + z2 * (c[6] + c[7] * z) + z4 * c[8]);
+  return p * z * std::sqrt(z);
+}
+
+double segment_asin(double z) {
   const double s = std::sqrt(std::min(z, 1.0));
   return std::asin(s) - s * std::sqrt(std::max(0.0, 1 - z));
 }
 
+// The kernel: lanes in, areas out; redo[m] = 1 where the far edge cuts the
+// disk (general clipping) or the arc is long (asin), done after, one by one.
+// Clones for AVX2 and the baseline, picked at load time: no branches, and
+// the operations are those of the scalar code in either width (no FMA), so
+// the numbers are the same bits.
+__attribute__((target_clones("avx2", "default")))
+void cut_kernel(std::size_t n, const double* __restrict kx, const double* __restrict ky, const double* __restrict kz,
+                const double* __restrict ix, const double* __restrict iy, const double* __restrict iz,
+                const double* __restrict jx, const double* __restrict jy, const double* __restrict jz,
+                const double* __restrict nx, const double* __restrict ny, const double* __restrict nz,
+                const double* __restrict ar, const double* __restrict ti, const double* __restrict tj,
+                const double* __restrict d2i, const double* __restrict one, double cx, double cy, double cz,
+                double r2, double* __restrict out, double* __restrict redo) {
+  for (std::size_t m = 0; m < n; ++m) {
+    // The far edge i-j of a lone vertex inside must miss the disk, or the
+    // boundary has more than one arc.
+    const double dx = jx[m] - ix[m], dy = jy[m] - iy[m], dz = jz[m] - iz[m];
+    const double dd = dx * dx + dy * dy + dz * dz;
+    const double md = (ix[m] - cx) * dx + (iy[m] - cy) * dy + (iz[m] - cz) * dz;
+    const bool far = (one[m] > 0) & (md < 0) & (md > -dd) & (d2i[m] * dd - md * md < r2 * dd);
+    // The exit points X, Y on the crossing edges, from their ends inside.
+    const bool one_in = one[m] > 0;
+    const double si = one_in ? ti[m] : 1 - ti[m], sj = one_in ? tj[m] : 1 - tj[m];
+    const double Xx = kx[m] + si * (ix[m] - kx[m]), Xy = ky[m] + si * (iy[m] - ky[m]), Xz = kz[m] + si * (iz[m] - kz[m]);
+    const double Yx = kx[m] + sj * (jx[m] - kx[m]), Yy = ky[m] + sj * (jy[m] - ky[m]), Yz = kz[m] + sj * (jz[m] - kz[m]);
+    const double polygon = ar[m] * (one_in ? ti[m] * tj[m] : 1 - (1 - ti[m]) * (1 - tj[m]));
+    const double h = (cx - kx[m]) * nx[m] + (cy - ky[m]) * ny[m] + (cz - kz[m]) * nz[m];
+    const double rho2 = r2 - h * h;
+    const bool disk = rho2 > 0;
+    const double ex = Xx - Yx, ey = Xy - Yy, ez = Xz - Yz;
+    const double z = (ex * ex + ey * ey + ez * ez) * (0.25 / (disk ? rho2 : 1.0));
+    const bool short_arc = z <= kSeriesLimit;
+    const double segment = disk ? rho2 * segment_series(short_arc ? z : 0.0) : 0.0;
+    // Which side of the chord the disk's centre lies on: (centre - M) is the
+    // in-plane perpendicular from the chord's midpoint M plus a normal part.
+    const double Mx = 0.5 * (Xx + Yx), My = 0.5 * (Xy + Yy), Mz = 0.5 * (Xz + Yz);
+    const bool centre_on_k_side = (kx[m] - Mx) * (cx - Mx) + (ky[m] - My) * (cy - My) + (kz[m] - Mz) * (cz - Mz) > 0;
+    // The arc lies away from a lone vertex inside, towards a lone vertex outside.
+    const double major = one_in != centre_on_k_side ? 1.0 : 0.0;
+    const double value = disk ? polygon + segment + major * (3.14159265358979323846 * rho2 - 2 * segment) : polygon;
+    const double lo = value > 0 ? value : 0.0;
+    out[m] = ar[m] > 0 ? (lo < ar[m] ? lo : ar[m]) : 0.0;
+    redo[m] = (ar[m] > 0) & (far | (disk & !short_arc)) ? 1.0 : 0.0;
+  }
+}
+
+// One triangle from the lanes, for the few that the kernel leaves: the
+// general clipping where the far edge cuts the disk, asin for long arcs.
+double cut_area_slow(const double* l[CutTriangleBatch::lane_count], std::size_t m, const Vec3& center, double radius) {
+  using L = CutTriangleBatch;
+  const Vec3 pk(l[L::kx][m], l[L::ky][m], l[L::kz][m]), pi(l[L::ix][m], l[L::iy][m], l[L::iz][m]),
+      pj(l[L::jx][m], l[L::jy][m], l[L::jz][m]), normal(l[L::nx][m], l[L::ny][m], l[L::nz][m]);
+  const double r2 = radius * radius, area = l[L::area][m], t_i = l[L::ti][m], t_j = l[L::tj][m];
+  const bool one_inside = l[L::one][m] > 0;
+  {
+    const Vec3 d = pj - pi;
+    const double dd = d.squaredNorm(), md = (pi - center).dot(d);
+    if (one_inside & (md < 0) & (md > -dd) & (l[L::d2i][m] * dd - md * md < r2 * dd))
+      return triangle_ball_area(pk, pi, pj, center, radius);
+  }
+  const double si = one_inside ? t_i : 1 - t_i, sj = one_inside ? t_j : 1 - t_j;
+  const Vec3 X = pk + si * (pi - pk), Y = pk + sj * (pj - pk);
+  const double polygon = area * (one_inside ? t_i * t_j : 1 - (1 - t_i) * (1 - t_j));
+  const double h = (center - pk).dot(normal);
+  const double rho2 = r2 - h * h;
+  const double segment = rho2 * segment_asin((X - Y).squaredNorm() * (0.25 / rho2));
+  const Vec3 M = 0.5 * (X + Y);
+  const bool centre_on_k_side = (pk - M).dot(center - M) > 0;
+  const double major = one_inside != centre_on_k_side;
+  return std::clamp(polygon + segment + major * (std::numbers::pi * rho2 - 2 * segment), 0.0, area);
+}
+
 }  // namespace
+
+void CutTriangleBatch::reserve(std::size_t n) {
+  if (n <= capacity_) return;
+  capacity_ = 2 * n;
+  lanes_.assign(lane_count * capacity_, 0.0);
+  redo_.assign(capacity_, 0.0);
+}
+
+void CutTriangleBatch::set(std::size_t m, const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside,
+                           double d2_i, double t_i, double t_j, double area_f, const Vec3& normal) {
+  const double values[lane_count] = {pk[0],     pk[1],     pk[2],  pi[0], pi[1], pi[2], pj[0], pj[1], pj[2],
+                                     normal[0], normal[1], normal[2], area_f, t_i, t_j, d2_i, one_inside ? 1.0 : 0.0};
+  for (int l = 0; l < lane_count; ++l) lane(l)[m] = values[l];
+}
+
+void CutTriangleBatch::areas(std::size_t n, const Vec3& center, double radius, double* out) {
+  const double* l[lane_count];
+  for (int k = 0; k < lane_count; ++k) l[k] = lane(k);
+  cut_kernel(n, l[kx], l[ky], l[kz], l[ix], l[iy], l[iz], l[jx], l[jy], l[jz], l[nx], l[ny], l[nz], l[area], l[ti],
+             l[tj], l[d2i], l[one], center[0], center[1], center[2], radius * radius, out, redo_.data());
+  for (std::size_t m = 0; m < n; ++m)
+    if (redo_[m] > 0) out[m] = cut_area_slow(l, m, center, radius);
+}
 
 double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double d2_i,
                               double t_i, double t_j, double area, const Vec3& normal, const Vec3& center,
                               double radius) {
-  if (!(area > 0)) return 0;
-  const double r2 = radius * radius;
-  // The far edge i-j of a lone vertex inside must miss the disk, or the
-  // boundary has more than one arc.
-  {
-    const Vec3 d = pj - pi;
-    const double dd = d.squaredNorm(), md = (pi - center).dot(d);
-    if (one_inside & (md < 0) & (md > -dd) & (d2_i * dd - md * md < r2 * dd))
-      return triangle_ball_area(pk, pi, pj, center, radius);
-  }
-  // The exit points on the crossing edges, from their ends inside; selections
-  // rather than branches: the two cases alternate at random.
-  const Vec3 di = pi - pk, dj = pj - pk;
-  const double si = one_inside ? t_i : 1 - t_i, sj = one_inside ? t_j : 1 - t_j;
-  const Vec3 X = pk + si * di, Y = pk + sj * dj;
-  const double w1 = one_inside;
-  const double polygon = area * (w1 * (t_i * t_j) + (1 - w1) * (1 - (1 - t_i) * (1 - t_j)));
-  const double h = (center - pk).dot(normal);
-  const double rho2 = r2 - h * h;
-  if (!(rho2 > 0)) return polygon;
-  const double segment = rho2 * circular_segment((X - Y).squaredNorm() * (0.25 / rho2));
-  // Which side of the chord the disk's centre lies on: (centre - M) is the
-  // in-plane perpendicular from the chord's midpoint M plus a normal part.
-  const Vec3 M = 0.5 * (X + Y);
-  const bool centre_on_k_side = (pk - M).dot(center - M) > 0;
-  // The arc lies away from a lone vertex inside, towards a lone vertex outside.
-  const double major = one_inside != centre_on_k_side;
-  return std::clamp(polygon + segment + major * (std::numbers::pi * rho2 - 2 * segment), 0.0, area);
+  thread_local CutTriangleBatch batch;
+  batch.reserve(1);
+  batch.set(0, pk, pi, pj, one_inside, d2_i, t_i, t_j, area, normal);
+  double out = 0;
+  batch.areas(1, center, radius, &out);
+  return out;
 }
 
 double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius) {

@@ -235,9 +235,21 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     const bool x_inside = stamp[tri[kNext[kNext[k]]]] == in_mark;
     cut[cut_count++] = {f, static_cast<std::uint8_t>(x_inside ? kNext[k] : k), !x_inside};
   }
+  // The cut triangles all at once (CutTriangleBatch), then their sum in order.
+  ws.batch.reserve(cut_count);
+  if (ws.cut_area.size() < cut_count) ws.cut_area.resize(2 * cut_count);
+  for (std::size_t i = 0; i < cut_count; ++i) {
+    const Triangle& tri = mesh.triangles[cut[i].face];
+    const Index* fe = adj.face_edge.data() + 3 * static_cast<std::size_t>(cut[i].face);
+    const int k = cut[i].lone, a = kNext[k], b = kNext[a];
+    const FaceData& fd = data.faces[cut[i].face];
+    ws.batch.set(i, points[tri[k]], points[tri[a]], points[tri[b]], cut[i].one_inside, dist2[tri[a]],
+                 ws.edge_exit[fe[k]], ws.edge_exit[fe[b]], fd.area, fd.normal);
+  }
+  ws.batch.areas(cut_count, c, radius, ws.cut_area.data());
   for (std::size_t i = 0; i < cut_count; ++i) {
     const double thirds = (cut[i].one_inside ? 1 : 2) * (data.faces[cut[i].face].area / 3.0);
-    area += cut_area(cut[i]) - thirds;
+    area += ws.cut_area[i] - thirds;
   }
   BallTensor out;
   out.area = area;

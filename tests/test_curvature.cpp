@@ -294,6 +294,44 @@ TEST(Curvature, CutTriangleAreaAgreesWithGeneralClipping) {
     for (int n : row) EXPECT_GT(n, 50);
 }
 
+TEST(Curvature, CutTriangleBatchGivesTheSameBitsAsOneByOne) {
+  // Lanes of the vectorised kernel and its scalar remainder, long arcs and
+  // far edges (done one by one after) mixed in.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Vec3 center(0.1, -0.2, 0.05);
+  const double radius = 0.6;
+  CutTriangleBatch batch;
+  batch.reserve(37);
+  std::vector<double> expected;
+  for (int trial = 0; expected.size() < 37 && trial < 100000; ++trial) {
+    const double spread = trial % 3 ? 0.2 : 1.0;
+    const Vec3 a = center + Vec3(u(rng), u(rng), 0.2 * u(rng)) * radius;
+    const Vec3 b = a + spread * Vec3(u(rng), u(rng), 0.2 * u(rng)), c = a + spread * Vec3(u(rng), u(rng), 0.2 * u(rng));
+    const Vec3* p[3] = {&a, &b, &c};
+    int mask = 0;
+    for (int k = 0; k < 3; ++k) mask |= ((*p[k] - center).squaredNorm() <= radius * radius) << k;
+    if (mask == 0 || mask == 7) continue;
+    const bool one = mask == 1 || mask == 2 || mask == 4;
+    const int k = one ? (mask == 1 ? 0 : mask == 2 ? 1 : 2) : (mask == 6 ? 0 : mask == 5 ? 1 : 2);
+    const Vec3 &pk = *p[k], &pi = *p[(k + 1) % 3], &pj = *p[(k + 2) % 3];
+    auto exit = [&](const Vec3& from, const Vec3& to) {
+      const Vec3 d = to - from;
+      return exit_parameter((from - center).dot(d), d.squaredNorm(), (from - center).squaredNorm() - radius * radius);
+    };
+    const double ti = one ? exit(pk, pi) : exit(pi, pk), tj = one ? exit(pk, pj) : exit(pj, pk);
+    const Vec3 n = (pi - pk).cross(pj - pk);
+    const double area = 0.5 * n.norm();
+    const double d2i = (pi - center).squaredNorm();
+    batch.set(expected.size(), pk, pi, pj, one, d2i, ti, tj, area, n.normalized());
+    expected.push_back(cut_triangle_ball_area(pk, pi, pj, one, d2i, ti, tj, area, n.normalized(), center, radius));
+  }
+  ASSERT_EQ(expected.size(), 37u);
+  std::vector<double> got(expected.size());
+  batch.areas(got.size(), center, radius, got.data());
+  for (std::size_t m = 0; m < got.size(); ++m) EXPECT_EQ(got[m], expected[m]) << "triangle " << m;
+}
+
 TEST(Curvature, SegmentClippedToTheBall) {
   EXPECT_NEAR(segment_ball_length(Vec3(0, 0, 0), Vec3(3, 0, 0), Vec3(0, 0, 0), 1), 1.0, 1e-15);
   EXPECT_NEAR(segment_ball_length(Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(0, 0, 0), 1), 0.5, 1e-15);

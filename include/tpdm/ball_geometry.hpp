@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "tpdm/mesh.hpp"
 
@@ -41,6 +42,26 @@ inline double exit_parameter(double b, double a, double c) {
 double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double d2_i,
                               double t_i, double t_j, double area, const Vec3& normal, const Vec3& center,
                               double radius);
+
+// Many cut triangles at once (the ~70 of a ball), one lane per input: the
+// same numbers as cut_triangle_ball_area, computed for all of them in loops
+// without branches (vectorised, with AVX2 where the processor has it).
+class CutTriangleBatch {
+ public:
+  void reserve(std::size_t n);  // room for n triangles (what the lanes held is not kept when they grow)
+  void set(std::size_t m, const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double d2_i, double t_i,
+           double t_j, double area, const Vec3& normal);
+  // out[m] = the area inside the ball of triangle m, for m < n.
+  void areas(std::size_t n, const Vec3& center, double radius, double* out);
+
+  enum Lane { kx, ky, kz, ix, iy, iz, jx, jy, jz, nx, ny, nz, area, ti, tj, d2i, one, lane_count };
+
+ private:
+  std::size_t capacity_ = 0;
+  std::vector<double> lanes_, redo_;
+  double* lane(int l) { return lanes_.data() + static_cast<std::size_t>(l) * capacity_; }
+};
+
 // The same from the triangle alone, with one or two vertices inside.
 double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius);
 

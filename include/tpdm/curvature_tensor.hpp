@@ -100,6 +100,8 @@ struct BallWorkspace {
     double strip;  // area of the strip without dihedral angle
   };
   std::vector<BorderEdge> border;               // border edges in the ball
+  CutTriangleBatch batch;                       // the cut triangles' inputs, in lanes
+  std::vector<double> cut_area;                 // and their areas inside
   std::size_t vertices;
   std::uint32_t mark = 0;
 
