@@ -221,6 +221,19 @@ double cut_area_slow(const double* l[CutTriangleBatch::lane_count], std::size_t 
 
 }  // namespace
 
+__attribute__((target_clones("avx2", "default")))
+void exit_parameters(std::size_t n, const double* __restrict b, const double* __restrict a,
+                     const double* __restrict c, double* __restrict t) {
+  for (std::size_t m = 0; m < n; ++m) {
+    const double disc = b[m] * b[m] - a[m] * c[m];
+    const double s = std::sqrt(disc > 0 ? disc : 0.0);
+    const bool away = b[m] > 0;
+    const double x = (away ? -c[m] : s - b[m]) / (away ? b[m] + s : a[m]);
+    const double lo = x > 0 ? x : 0.0;
+    t[m] = lo < 1 ? lo : 1.0;
+  }
+}
+
 void CutTriangleBatch::reserve(std::size_t n) {
   if (n <= capacity_) return;
   capacity_ = 2 * n;

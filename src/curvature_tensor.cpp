@@ -214,13 +214,29 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   // found from that edge, as the edge's triangle on that side, once.
   if (cut_count + crossing_count > ws.cut.size()) ws.cut.resize(2 * (cut_count + crossing_count));
   BallWorkspace::Cut* cut = ws.cut.data();
+  if (ws.edge_lanes.size() < 6 * crossing_count) ws.edge_lanes.resize(12 * crossing_count);
+  double* const lane = ws.edge_lanes.data();
+  double *dx = lane, *dy = dx + crossing_count, *dz = dy + crossing_count;
+  double *qb = dz + crossing_count, *qa = qb + crossing_count, *qc = qa + crossing_count;
   for (std::size_t i = 0; i < crossing_count; ++i) {
     const auto [u, w, e, regular] = ws.crossing[i];
     const Vec3& pu = points[u];
     const Vec3 d = points[w] - pu;
-    const double te = exit_parameter((pu - c).dot(d), d.squaredNorm(), dist2[u] - r2);
+    dx[i] = d[0];
+    dy[i] = d[1];
+    dz[i] = d[2];
+    qb[i] = (pu - c).dot(d);
+    qa[i] = d.squaredNorm();
+    qc[i] = dist2[u] - r2;
+  }
+  double* const exit = qb;  // in place
+  exit_parameters(crossing_count, qb, qa, qc, exit);
+  for (std::size_t i = 0; i < crossing_count; ++i) {
+    const auto [u, w, e, regular] = ws.crossing[i];
+    const double te = exit[i];
     ws.edge_exit[e] = te;
     const double s_e = (te - 0.5) * data.edge_weight[e];
+    const double d[3] = {dx[i], dy[i], dz[i]};
     t[0] += s_e * d[0] * d[0];
     t[1] += s_e * d[1] * d[1];
     t[2] += s_e * d[2] * d[2];

@@ -28,6 +28,10 @@ inline double exit_parameter(double b, double a, double c) {
   return std::clamp(t, 0.0, 1.0);
 }
 
+// The same for n segments at once (the ~70 edges that leave a ball): the
+// same bits, in a loop without branches (vectorised, AVX2 where there is).
+void exit_parameters(std::size_t n, const double* b, const double* a, const double* c, double* t);
+
 // Area inside the ball of a triangle that the sphere cuts, seen from its lone
 // vertex k: inside with the two others outside (one_inside), or outside with
 // the two others inside; (k, i, j) run in the triangle's order. t_i and t_j

@@ -100,6 +100,7 @@ struct BallWorkspace {
     double strip;  // area of the strip without dihedral angle
   };
   std::vector<BorderEdge> border;               // border edges in the ball
+  std::vector<double> edge_lanes;               // the crossing edges' vectors and exit terms, in lanes
   CutTriangleBatch batch;                       // the cut triangles' inputs, in lanes
   std::vector<double> cut_area;                 // and their areas inside
   std::size_t vertices;
