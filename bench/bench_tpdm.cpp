@@ -209,13 +209,15 @@ int main(int argc, char** argv) {
   // 2. Curvature stage against the ball population, at a fixed size.
   if (sweep) {
     const Mesh m = bench::bumpy_torus_of_size(sweep_size);
+    // The curvature stage as compare times it: the connectivity is built before (its own stage).
+    const Adjacency adj = build_adjacency(m);
     std::printf("\ncurvature stage, %zu vertices, against the ball population\n%10s %8s %9s %12s\n", m.points.size(),
                 "ratio", "ball", "seconds", "us/vertex");
     json rows = json::array();
     for (double target : {10.0, 30.0, 90.0, 300.0}) {
       const double ratio = ratio_for(m, target);
       CurvatureField f;
-      const double s = timed([&] { f = curvature_tensors(m, ratio * box_diagonal(m)); });
+      const double s = timed([&] { f = curvature_tensors(m, adj, ratio * box_diagonal(m)); });
       double ball = 0;
       for (auto b : f.ball_size) ball += b;
       ball /= static_cast<double>(f.size());
@@ -227,8 +229,8 @@ int main(int argc, char** argv) {
 
   // 3. Time per vertex at a fixed ball population (~90) across sizes.
   if (scaling) {
-    std::printf("\nfixed ball population (~90 vertices): time per vertex\n%10s %8s %10s %12s %12s\n", "vertices",
-                "ball", "ratio", "curv us/v", "compare us/v");
+    std::printf("\nfixed ball population (~90 vertices): time per vertex\n%10s %8s %10s %12s %12s %12s\n",
+                "vertices", "ball", "ratio", "adjac. us/v", "curv us/v", "compare us/v");
     json rows = json::array();
     for (std::size_t n : parse_sizes(scaling_arg)) {
       const Mesh ref = bench::bumpy_torus_of_size(n);
@@ -238,14 +240,16 @@ int main(int argc, char** argv) {
       Options o;
       o.radius_ratio = ratio_for(ref, 90);
       CurvatureField f;
-      const double sc = timed([&] { f = curvature_tensors(ref, o.radius_ratio * box_diagonal(ref)); });
+      Adjacency adj;
+      const double sa = timed([&] { adj = build_adjacency(ref); });
+      const double sc = timed([&] { f = curvature_tensors(ref, adj, o.radius_ratio * box_diagonal(ref)); });
       Result r;
       const double st = timed([&] { r = compare(ref, dist, o); });
       const double nv = static_cast<double>(ref.points.size());
-      std::printf("%10zu %8.1f %10.5f %12.3f %12.3f\n", ref.points.size(), r.mean_ball_vertices, o.radius_ratio,
-                  1e6 * sc / nv, 1e6 * st / nv);
+      std::printf("%10zu %8.1f %10.5f %12.3f %12.3f %12.3f\n", ref.points.size(), r.mean_ball_vertices, o.radius_ratio,
+                  1e6 * sa / nv, 1e6 * sc / nv, 1e6 * st / nv);
       rows.push_back({{"vertices", ref.points.size()}, {"ball", r.mean_ball_vertices}, {"radius_ratio", o.radius_ratio},
-                      {"curvature_seconds", sc}, {"compare_seconds", st}});
+                      {"adjacency_seconds", sa}, {"curvature_seconds", sc}, {"compare_seconds", st}});
     }
     report["fixed_population"] = rows;
   }
@@ -257,11 +261,12 @@ int main(int argc, char** argv) {
     noise.amplitude = 0.0002;
     const Mesh dist = add_noise(ref, noise);
     const double radius = 0.005 * box_diagonal(ref);
+    const Adjacency adj = build_adjacency(ref);
     set_thread_count(1);
-    const double one = timed([&] { curvature_tensors(ref, radius); });
+    const double one = timed([&] { curvature_tensors(ref, adj, radius); });
     const Result r1 = compare(ref, dist);
     set_thread_count(threads);
-    const double many = timed([&] { curvature_tensors(ref, radius); });
+    const double many = timed([&] { curvature_tensors(ref, adj, radius); });
     const Result rn = compare(ref, dist);
     const bool same = r1.tpdm == rn.tpdm && r1.ltpdm == rn.ltpdm;
     std::printf("\ncurvature stage, %zu vertices: 1 thread %.3f s, %d threads %.3f s, speed-up %.2fx; "
