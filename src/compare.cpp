@@ -71,100 +71,185 @@ std::string alignment_warning(const Mesh& reference, const Mesh& distorted) {
   return s.str();
 }
 
-Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options& o) {
-  validate(o);
-  // Meshes made in memory (quantization, for one) may hold degenerate
-  // triangles, which read_mesh would have dropped: drop them the same way,
-  // on a copy only when there are any.
-  Mesh ref_clean, dist_clean;
-  std::vector<std::string> cleaning;
-  auto clean = [&cleaning](const Mesh& in, Mesh& copy, const char* which) -> const Mesh& {
-    const std::size_t n = count_degenerate_triangles(in);
-    if (n == 0) return in;
-    copy = in;
-    drop_degenerate_triangles(copy);
-    cleaning.push_back(std::string(which) + " mesh: ignoring " + std::to_string(n) +
-                       " degenerate triangles (repeated vertex or zero area)");
-    return copy;
-  };
-  const Mesh& reference = clean(reference_in, ref_clean, "reference");
-  const Mesh& distorted = clean(distorted_in, dist_clean, "distorted");
-  if (reference.triangles.empty() || distorted.triangles.empty())
-    throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
-  const auto start = Clock::now();
-  Result res;
-  res.warnings = cleaning;
-  if (auto w = alignment_warning(reference, distorted); !w.empty()) res.warnings.push_back(w);
+namespace {
 
-  constexpr int kStages = 7;
-  auto stage = [&](const char* name, int index) {
-    if (o.progress) o.progress(name, index, kStages);
-  };
-  stage("connectivity", 0);
-  auto t = Clock::now();
-  // The two meshes' connectivity at once (each build is serial).
-  Adjacency ref_adj, dist_adj;
+// Meshes made in memory (quantization, for one) may hold degenerate
+// triangles, which read_mesh would have dropped: drop them the same way, on
+// a copy only when there are any.
+const Mesh& cleaned(const Mesh& in, Mesh& copy, const char* which, std::vector<std::string>& warnings) {
+  const std::size_t n = count_degenerate_triangles(in);
+  if (n == 0) return in;
+  copy = in;
+  drop_degenerate_triangles(copy);
+  warnings.push_back(std::string(which) + " mesh: ignoring " + std::to_string(n) +
+                     " degenerate triangles (repeated vertex or zero area)");
+  return copy;
+}
+
+constexpr int kStages = 7;
+
+Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
+                         const std::vector<std::string>& cleaning, double adjacency_seconds, Clock::time_point start);
+
+void report(const Options& o, const char* name, int index) {
+  if (o.progress) o.progress(name, index, kStages);
+}
+
+// Connectivity of two meshes at once (each build is serial).
+void build_two(const Mesh& a, const Mesh& b, Adjacency& adj_a, Adjacency& adj_b) {
   std::exception_ptr failure[2];
 #pragma omp parallel sections num_threads(2) if (thread_count() > 1)
   {
 #pragma omp section
     try {
-      ref_adj = build_adjacency(reference);
+      adj_a = build_adjacency(a);
     } catch (...) {
       failure[0] = std::current_exception();
     }
 #pragma omp section
     try {
-      dist_adj = build_adjacency(distorted);
+      adj_b = build_adjacency(b);
     } catch (...) {
       failure[1] = std::current_exception();
     }
   }
   for (const auto& f : failure)
     if (f) std::rethrow_exception(f);
-  res.seconds.adjacency = since(t);
-  for (auto [name, adj] : {std::pair{"reference", &ref_adj}, std::pair{"distorted", &dist_adj}})
-    if (auto w = edge_warning(name, *adj); !w.empty()) res.warnings.push_back(w);
-  const std::vector<std::uint8_t> used = referenced_vertices(reference);
+}
 
-  // Eq. 1 on both meshes, with the radius of the reference (Sec. 3.2).
-  res.radius = o.radius_ratio * box_diagonal(reference, o.box);
-  const CurvatureOptions co{o.compensate_borders};
-  stage("curvature of the reference", 1);
-  t = Clock::now();
-  const CurvatureField ref_field = curvature_tensors(reference, ref_adj, res.radius, co);
-  res.seconds.curvature_reference = since(t);
-  stage("curvature of the distorted mesh", 2);
-  t = Clock::now();
-  const CurvatureField dist_field = curvature_tensors(distorted, dist_adj, res.radius, co);
-  res.seconds.curvature_distorted = since(t);
+}  // namespace
+
+PreparedReference::PreparedReference(const Mesh& reference, const Options& options) : options(options) {
+  validate(options);
+  source_ = &cleaned(reference, cleaned_, "reference", warnings);
+  if (source_->triangles.empty()) throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
+  report(options, "connectivity", 0);
+  const auto t = Clock::now();
+  adjacency = build_adjacency(*source_);
+  seconds.adjacency = since(t);
+  finish();
+}
+
+PreparedReference::PreparedReference(const Mesh& clean_reference, Adjacency adjacency_in, const Options& options)
+    : options(options), adjacency(std::move(adjacency_in)), source_(&clean_reference) {
+  validate(options);
+  finish();
+}
+
+// Everything of the reference after its connectivity.
+void PreparedReference::finish() {
+  const Mesh& reference = *source_;
+  const Options& o = options;
+  if (auto w = edge_warning("reference", adjacency); !w.empty()) warnings.push_back(w);
+  used = referenced_vertices(reference);
+
+  // Eq. 1, with the radius of the reference (Sec. 3.2).
+  radius = o.radius_ratio * box_diagonal(reference, o.box);
+  report(o, "curvature of the reference", 1);
+  auto t = Clock::now();
+  field = curvature_tensors(reference, adjacency, radius, CurvatureOptions{o.compensate_borders});
+  seconds.curvature_reference = since(t);
 
   // eps: a fraction of the average mean curvature of the reference (eq. 3, 5).
-  res.epsilon = o.epsilon_ratio * average_mean_curvature(ref_field, used);
+  epsilon = o.epsilon_ratio * average_mean_curvature(field, used);
   double ballsum = 0;
   std::size_t nused = 0;
   for (std::size_t v = 0; v < reference.points.size(); ++v)
     if (used[v]) {
-      ballsum += ref_field.ball_size[v];
+      ballsum += field.ball_size[v];
       ++nused;
     }
-  res.mean_ball_vertices = ballsum / static_cast<double>(nused);
+  mean_ball_vertices = ballsum / static_cast<double>(nused);
 
   // Sec. 3.3: masking weights on the reference.
-  stage("roughness", 3);
+  report(o, "roughness", 2);
   t = Clock::now();
   RoughnessOptions ro;
-  ro.epsilon = res.epsilon;
+  ro.epsilon = epsilon;
   ro.anisotropy_threshold = o.anisotropy_threshold;
   ro.weight_min = o.weight_min;
   ro.weight_max = o.weight_max;
   ro.low_percentile = o.low_percentile;
   ro.high_percentile = o.high_percentile;
-  const std::vector<double> weight = roughness_weights(reference, ref_adj, ref_field, ro).weight();
-  res.seconds.roughness = since(t);
+  weight = roughness_weights(reference, adjacency, field, ro).weight();
+  seconds.roughness = since(t);
+
+  // Sec. 4.1: vertices that a self-comparison already projects onto another
+  // component (none when there is one component).
+  if (o.fix_components && component_count(adjacency, used) > 1) {
+    report(o, "touching components", 3);
+    t = Clock::now();
+    const SurfaceIndex self(reference);
+    const std::vector<SurfacePoint> self_matches = project_points(self, reference.points, used, 0.0);
+    const std::vector<double> self_ltpdm =
+        local_perceptual_distances(reference, field, field, self_matches, weight, epsilon, used);
+    misprojected = misprojected_vertices(self_ltpdm);
+    seconds.components = since(t);
+  }
+  vertex_area = vertex_areas(reference);
+}
+
+Result compare(const PreparedReference& prepared, const Mesh& distorted) {
+  const auto start = Clock::now();
+  std::vector<std::string> cleaning;
+  Mesh copy;
+  const Mesh& dist = cleaned(distorted, copy, "distorted", cleaning);
+  if (dist.triangles.empty()) throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
+  const auto t = Clock::now();
+  const Adjacency adj = build_adjacency(dist);
+  Result res = compare_distorted(prepared, dist, adj, cleaning, since(t), start);
+  // Only the stages run by this call: the reference's were timed when it was prepared.
+  res.seconds.adjacency -= prepared.seconds.adjacency;
+  res.seconds.curvature_reference = res.seconds.roughness = res.seconds.components = 0;
+  return res;
+}
+
+Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options& o) {
+  validate(o);
+  const auto start = Clock::now();
+  std::vector<std::string> cleaning;
+  Mesh ref_copy, dist_copy;
+  const Mesh& reference = cleaned(reference_in, ref_copy, "reference", cleaning);
+  const Mesh& distorted = cleaned(distorted_in, dist_copy, "distorted", cleaning);
+  if (reference.triangles.empty() || distorted.triangles.empty())
+    throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
+  report(o, "connectivity", 0);
+  const auto t = Clock::now();
+  Adjacency ref_adj, dist_adj;
+  build_two(reference, distorted, ref_adj, dist_adj);
+  const double adjacency_seconds = since(t);
+  PreparedReference prepared(reference, std::move(ref_adj), o);
+  prepared.seconds.adjacency = 0;
+  return compare_distorted(prepared, distorted, dist_adj, cleaning, adjacency_seconds, start);
+}
+
+namespace {
+
+// The distorted mesh's side, with its connectivity.
+Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
+                         const std::vector<std::string>& cleaning, double adjacency_seconds, Clock::time_point start) {
+  const Mesh& reference = prepared.mesh();
+  const Options& o = prepared.options;
+  Result res;
+  res.warnings = cleaning;
+  res.warnings.insert(res.warnings.end(), prepared.warnings.begin(), prepared.warnings.end());
+  if (auto w = alignment_warning(reference, distorted); !w.empty()) res.warnings.push_back(w);
+  if (auto w = edge_warning("distorted", dist_adj); !w.empty()) res.warnings.push_back(w);
+  res.seconds = prepared.seconds;
+  res.seconds.adjacency += adjacency_seconds;
+  res.radius = prepared.radius;
+  res.epsilon = prepared.epsilon;
+  res.mean_ball_vertices = prepared.mean_ball_vertices;
+
+  // Eq. 1 on the distorted mesh, with the radius of the reference (Sec. 3.2).
+  report(o, "curvature of the distorted mesh", 4);
+  auto t = Clock::now();
+  const CurvatureField dist_field =
+      curvature_tensors(distorted, dist_adj, prepared.radius, CurvatureOptions{o.compensate_borders});
+  res.seconds.curvature_distorted = since(t);
 
   // Sec. 3.1: projection of the reference vertices onto the distorted surface.
-  stage("matching", 4);
+  report(o, "matching", 5);
   t = Clock::now();
   std::vector<SurfacePoint> matches;
   {
@@ -175,41 +260,36 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
     std::vector<double> bound(reference.points.size(), std::numeric_limits<double>::infinity());
     for (std::size_t v = 0; v < std::min(reference.points.size(), distorted.points.size()); ++v)
       if (dist_used[v]) bound[v] = (reference.points[v] - distorted.points[v]).norm();
-    matches = project_points(index, reference.points, used, bound);
+    matches = project_points(index, reference.points, prepared.used, bound);
   }
   res.seconds.matching = since(t);
 
   // Eq. 2-4.
   t = Clock::now();
-  res.ltpdm = local_perceptual_distances(distorted, ref_field, dist_field, matches, weight, res.epsilon, used);
+  res.ltpdm = local_perceptual_distances(distorted, prepared.field, dist_field, matches, prepared.weight,
+                                         prepared.epsilon, prepared.used);
   res.seconds.distance = since(t);
 
-  // Sec. 4.1: vertices that a self-comparison already projects onto another
-  // component (none when there is one component).
-  if (o.fix_components && component_count(ref_adj, used) > 1) {
-    stage("touching components", 5);
-    t = Clock::now();
-    const SurfaceIndex self(reference);
-    const std::vector<SurfacePoint> self_matches = project_points(self, reference.points, used, 0.0);
-    const std::vector<double> self_ltpdm =
-        local_perceptual_distances(reference, ref_field, ref_field, self_matches, weight, res.epsilon, used);
-    const std::vector<std::uint8_t> flags = misprojected_vertices(self_ltpdm);
-    res.misprojected = static_cast<std::size_t>(std::accumulate(flags.begin(), flags.end(), std::size_t{0}));
-    if (res.misprojected > 0) res.ltpdm = median_fill(res.ltpdm, flags, ref_adj);
-    res.seconds.components = since(t);
+  // Sec. 4.1: the vertices the self-comparison found take their neighbours' median.
+  if (!prepared.misprojected.empty()) {
+    res.misprojected = static_cast<std::size_t>(
+        std::accumulate(prepared.misprojected.begin(), prepared.misprojected.end(), std::size_t{0}));
+    if (res.misprojected > 0) res.ltpdm = median_fill(res.ltpdm, prepared.misprojected, prepared.adjacency);
   }
 
   // Eq. 6 and 7.
-  stage("pooling", 6);
+  report(o, "pooling", 6);
   t = Clock::now();
-  res.tpdm = minkowski_pooling(res.ltpdm, vertex_areas(reference), o.minkowski_p);
+  res.tpdm = minkowski_pooling(res.ltpdm, prepared.vertex_area, o.minkowski_p);
   res.score = psychometric_score(res.tpdm, o.score_a, o.score_b);
-  res.ltpdm_p95 = percentile(res.ltpdm, o.local_percentile, used);
+  res.ltpdm_p95 = percentile(res.ltpdm, o.local_percentile, prepared.used);
   res.ltpdm_max = 0;
   for (double x : res.ltpdm) res.ltpdm_max = std::max(res.ltpdm_max, x);
   res.seconds.pooling = since(t);
   res.total_seconds = since(start);
   return res;
 }
+
+}  // namespace
 
 }  // namespace tpdm

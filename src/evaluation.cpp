@@ -5,7 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <numeric>
 #include <sstream>
 
 #include "tpdm/error.hpp"
@@ -119,21 +121,38 @@ std::vector<MetricKind> parse_metrics(const std::string& list) {
 
 std::vector<EvaluatedRow> evaluate_manifest(const std::vector<ManifestRow>& rows, const EvaluationOptions& o,
                                             const std::function<void(std::size_t, std::size_t, const ManifestRow&)>& progress) {
-  std::map<std::string, std::shared_ptr<const Mesh>> references;
-  std::vector<EvaluatedRow> out;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (progress) progress(i, rows.size(), rows[i]);
-    EvaluatedRow e;
-    e.row = rows[i];
+  // Rows are taken grouped by reference (in order of first appearance), so
+  // that each reference is read and prepared (curvature, roughness, Sec. 4.1)
+  // once and only one is held at a time; the results keep the manifest's order.
+  std::map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < rows.size(); ++i) first.emplace(rows[i].reference, i);
+  std::vector<std::size_t> order(rows.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return first[rows[x].reference] < first[rows[y].reference];
+  });
+  const bool tpdm = std::find(o.metrics.begin(), o.metrics.end(), MetricKind::tpdm) != o.metrics.end();
+  const bool geometric = std::find(o.metrics.begin(), o.metrics.end(), MetricKind::hausdorff) != o.metrics.end() ||
+                         std::find(o.metrics.begin(), o.metrics.end(), MetricKind::rms) != o.metrics.end();
+  std::string current;
+  std::unique_ptr<const Mesh> ref;
+  std::unique_ptr<const PreparedReference> prepared;
+  std::vector<EvaluatedRow> out(rows.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const ManifestRow& row = rows[order[k]];
+    if (progress) progress(k, rows.size(), row);
+    EvaluatedRow& e = out[order[k]];
+    e.row = row;
     try {
-      auto& ref = references[rows[i].reference];
-      if (!ref) ref = std::make_shared<const Mesh>(read_mesh(rows[i].reference));
-      const Mesh dist = read_mesh(rows[i].distorted);
-      for (MetricKind m : o.metrics) {
-        if (m == MetricKind::tpdm) e.value[m] = compare(*ref, dist, o.metric).tpdm;
+      if (!ref || current != row.reference) {
+        prepared.reset();
+        ref.reset();
+        current = row.reference;
+        ref = std::make_unique<const Mesh>(read_mesh(row.reference));
       }
-      const bool geometric = std::find(o.metrics.begin(), o.metrics.end(), MetricKind::hausdorff) != o.metrics.end() ||
-                             std::find(o.metrics.begin(), o.metrics.end(), MetricKind::rms) != o.metrics.end();
+      if (tpdm && !prepared) prepared = std::make_unique<const PreparedReference>(*ref, o.metric);
+      const Mesh dist = read_mesh(row.distorted);
+      if (tpdm) e.value[MetricKind::tpdm] = compare(*prepared, dist).tpdm;
       if (geometric) {
         const SurfaceDistance d = surface_distance(*ref, dist, o.sampling);
         e.value[MetricKind::hausdorff] = d.hausdorff / d.diagonal;
@@ -143,7 +162,6 @@ std::vector<EvaluatedRow> evaluate_manifest(const std::vector<ManifestRow>& rows
       e.error = err.what();
       e.value.clear();
     }
-    out.push_back(std::move(e));
   }
   return out;
 }

@@ -238,3 +238,29 @@ TEST(Metric, ComponentsAreCountedOverTheVerticesInUse) {
   const Mesh one = test::icosphere(1.0, 1);
   EXPECT_EQ(component_count(build_adjacency(one), referenced_vertices(one)), 1u);
 }
+
+TEST(Metric, PreparedReferenceGivesTheSameBitsAsCompare) {
+  // One preparation of the reference, several distorted meshes (tpdm eval):
+  // the same bits as compare() of each pair, the component fix included.
+  const Mesh& b = bimba();
+  const Mesh teapot = read_mesh(TPDM_TEST_DATA "/teapot.off");  // 3 components: the self-comparison runs
+  for (const Mesh* ref : {&b, &teapot}) {
+    Options o;
+    o.radius_ratio = 0.01;
+    const PreparedReference prepared(*ref, o);
+    for (std::uint64_t seed : {1, 2, 3}) {
+      NoiseOptions n;
+      n.amplitude = 0.0005 * static_cast<double>(seed);
+      n.seed = seed;
+      const Mesh dist = add_noise(*ref, n);
+      const Result direct = compare(*ref, dist, o);
+      const Result reused = compare(prepared, dist);
+      EXPECT_EQ(reused.tpdm, direct.tpdm);
+      EXPECT_EQ(reused.ltpdm, direct.ltpdm);
+      EXPECT_EQ(reused.misprojected, direct.misprojected);
+      EXPECT_EQ(reused.epsilon, direct.epsilon);
+      EXPECT_GT(direct.tpdm, 0.0);
+    }
+  }
+  EXPECT_THROW(PreparedReference(Mesh{}), Error);
+}

@@ -153,6 +153,12 @@ TEST(Evaluation, SyntheticManifestEndToEnd) {
   const std::vector<EvaluatedRow> done = evaluate_manifest(rows, eo);
   ASSERT_EQ(done.size(), 9u);
   EXPECT_FALSE(done[8].error.empty());
+  // Rows are done grouped by reference, and come back in the manifest's order;
+  // the reference prepared once per model gives the bits of compare() on each pair.
+  for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(done[i].row.distorted, rows[i].distorted);
+  for (std::size_t i : {std::size_t{1}, std::size_t{6}})
+    EXPECT_EQ(done[i].value.at(MetricKind::tpdm),
+              compare(read_mesh(rows[i].reference), read_mesh(rows[i].distorted), eo.metric).tpdm);
   const CorrelationTable t = correlation_table(done, eo.metrics, FitMode::fitted, Overall::pooled);
   EXPECT_EQ(t.skipped, 1u);
   ASSERT_EQ(t.models, (std::vector<std::string>{"bimba", "sphere"}));

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "tpdm/adjacency.hpp"
+#include "tpdm/curvature_tensor.hpp"
 #include "tpdm/mesh.hpp"
 
 namespace tpdm {
@@ -62,6 +64,40 @@ struct Result {
 // Compares `distorted` against `reference`. Both meshes must be non-empty
 // (read_mesh guarantees it). Warns when they do not look aligned.
 Result compare(const Mesh& reference, const Mesh& distorted, const Options& options = {});
+
+// The reference's side of compare(), computed once for many distorted meshes
+// (tpdm eval): its connectivity, curvature (eq. 1), eps, roughness weights
+// (Sec. 3.3) and the self-comparison of Sec. 4.1. compare(prepared, d) gives
+// the same bits as compare(reference, d, options). It refers to `reference`
+// (or to a copy without degenerate triangles), which must outlive it.
+struct PreparedReference {
+  explicit PreparedReference(const Mesh& reference, const Options& options = {});
+  // A reference without degenerate triangles and its connectivity.
+  PreparedReference(const Mesh& clean_reference, Adjacency adjacency, const Options& options);
+  PreparedReference(const PreparedReference&) = delete;
+  PreparedReference& operator=(const PreparedReference&) = delete;
+
+  const Mesh& mesh() const { return *source_; }
+
+  Options options;
+  std::vector<std::string> warnings;
+  Adjacency adjacency;
+  std::vector<std::uint8_t> used;           // referenced vertices
+  CurvatureField field;
+  double radius = 0, epsilon = 0, mean_ball_vertices = 0;
+  std::vector<double> weight;               // eq. 4-5
+  std::vector<std::uint8_t> misprojected;   // Sec. 4.1 (empty: not needed)
+  std::vector<double> vertex_area;          // eq. 6
+  StageSeconds seconds;                     // the reference's stages
+
+ private:
+  void finish();
+  Mesh cleaned_;
+  const Mesh* source_ = nullptr;
+};
+
+// Result::seconds then holds only the distorted mesh's stages.
+Result compare(const PreparedReference& reference, const Mesh& distorted);
 
 // Warning text when the two boxes are far apart or of very different size; empty otherwise.
 std::string alignment_warning(const Mesh& reference, const Mesh& distorted);
