@@ -147,11 +147,27 @@ double segment_asin(double z) {
   return std::asin(s) - s * std::sqrt(std::max(0.0, 1 - z));
 }
 
-// The kernel: lanes in, areas out; redo[m] = 1 where the far edge cuts the
-// disk (general clipping) or the arc is long (asin), done after, one by one.
-// Clones for AVX2 and the baseline, picked at load time: no branches, and
-// the operations are those of the scalar code in either width (no FMA), so
-// the numbers are the same bits.
+// The part inside from its pieces (kernel and redo alike).
+inline double cut_area_from(double polygon, double segment, double major, double rho2, double area) {
+  const double value = polygon + segment + major * (3.14159265358979323846 * rho2 - 2 * segment);
+  const double lo = value > 0 ? value : 0.0;
+  return area > 0 ? (lo < area ? lo : area) : 0.0;
+}
+
+// What the kernel leaves, per triangle: redo 0 (done), 1 (the far edge cuts
+// the disk: general clipping) or 2 (a long arc: asin), and the pieces that a
+// long arc needs.
+struct Pieces {
+  double* redo;
+  double* polygon;
+  double* major;
+  double* rho2;
+  double* z;
+};
+
+// The kernel: lanes in, areas out. Clones for AVX2 and the baseline, picked
+// at load time: no branches, and the operations are those of the scalar code
+// in either width (no FMA), so the numbers are the same bits.
 __attribute__((target_clones("avx2", "default")))
 void cut_kernel(std::size_t n, const double* __restrict kx, const double* __restrict ky, const double* __restrict kz,
                 const double* __restrict ix, const double* __restrict iy, const double* __restrict iz,
@@ -159,7 +175,8 @@ void cut_kernel(std::size_t n, const double* __restrict kx, const double* __rest
                 const double* __restrict nx, const double* __restrict ny, const double* __restrict nz,
                 const double* __restrict ar, const double* __restrict ti, const double* __restrict tj,
                 const double* __restrict d2i, const double* __restrict one, double cx, double cy, double cz,
-                double r2, double* __restrict out, double* __restrict redo) {
+                double r2, double* __restrict out, double* __restrict redo, double* __restrict polygon_out,
+                double* __restrict major_out, double* __restrict rho2_out, double* __restrict z_out) {
   for (std::size_t m = 0; m < n; ++m) {
     // The far edge i-j of a lone vertex inside must miss the disk, or the
     // boundary has more than one arc.
@@ -185,38 +202,14 @@ void cut_kernel(std::size_t n, const double* __restrict kx, const double* __rest
     const double Mx = 0.5 * (Xx + Yx), My = 0.5 * (Xy + Yy), Mz = 0.5 * (Xz + Yz);
     const bool centre_on_k_side = (kx[m] - Mx) * (cx - Mx) + (ky[m] - My) * (cy - My) + (kz[m] - Mz) * (cz - Mz) > 0;
     // The arc lies away from a lone vertex inside, towards a lone vertex outside.
-    const double major = one_in != centre_on_k_side ? 1.0 : 0.0;
-    const double value = disk ? polygon + segment + major * (3.14159265358979323846 * rho2 - 2 * segment) : polygon;
-    const double lo = value > 0 ? value : 0.0;
-    out[m] = ar[m] > 0 ? (lo < ar[m] ? lo : ar[m]) : 0.0;
-    redo[m] = (ar[m] > 0) & (far | (disk & !short_arc)) ? 1.0 : 0.0;
+    const double major = disk & (one_in != centre_on_k_side) ? 1.0 : 0.0;
+    out[m] = cut_area_from(polygon, segment, major, disk ? rho2 : 0.0, ar[m]);
+    redo[m] = !(ar[m] > 0) ? 0.0 : far ? 1.0 : disk & !short_arc ? 2.0 : 0.0;
+    polygon_out[m] = polygon;
+    major_out[m] = major;
+    rho2_out[m] = rho2;
+    z_out[m] = z;
   }
-}
-
-// One triangle from the lanes, for the few that the kernel leaves: the
-// general clipping where the far edge cuts the disk, asin for long arcs.
-double cut_area_slow(const double* l[CutTriangleBatch::lane_count], std::size_t m, const Vec3& center, double radius) {
-  using L = CutTriangleBatch;
-  const Vec3 pk(l[L::kx][m], l[L::ky][m], l[L::kz][m]), pi(l[L::ix][m], l[L::iy][m], l[L::iz][m]),
-      pj(l[L::jx][m], l[L::jy][m], l[L::jz][m]), normal(l[L::nx][m], l[L::ny][m], l[L::nz][m]);
-  const double r2 = radius * radius, area = l[L::area][m], t_i = l[L::ti][m], t_j = l[L::tj][m];
-  const bool one_inside = l[L::one][m] > 0;
-  {
-    const Vec3 d = pj - pi;
-    const double dd = d.squaredNorm(), md = (pi - center).dot(d);
-    if (one_inside & (md < 0) & (md > -dd) & (l[L::d2i][m] * dd - md * md < r2 * dd))
-      return triangle_ball_area(pk, pi, pj, center, radius);
-  }
-  const double si = one_inside ? t_i : 1 - t_i, sj = one_inside ? t_j : 1 - t_j;
-  const Vec3 X = pk + si * (pi - pk), Y = pk + sj * (pj - pk);
-  const double polygon = area * (one_inside ? t_i * t_j : 1 - (1 - t_i) * (1 - t_j));
-  const double h = (center - pk).dot(normal);
-  const double rho2 = r2 - h * h;
-  const double segment = rho2 * segment_asin((X - Y).squaredNorm() * (0.25 / rho2));
-  const Vec3 M = 0.5 * (X + Y);
-  const bool centre_on_k_side = (pk - M).dot(center - M) > 0;
-  const double major = one_inside != centre_on_k_side;
-  return std::clamp(polygon + segment + major * (std::numbers::pi * rho2 - 2 * segment), 0.0, area);
 }
 
 }  // namespace
@@ -224,21 +217,14 @@ double cut_area_slow(const double* l[CutTriangleBatch::lane_count], std::size_t 
 __attribute__((target_clones("avx2", "default")))
 void exit_parameters(std::size_t n, const double* __restrict b, const double* __restrict a,
                      const double* __restrict c, double* __restrict t) {
-  for (std::size_t m = 0; m < n; ++m) {
-    const double disc = b[m] * b[m] - a[m] * c[m];
-    const double s = std::sqrt(disc > 0 ? disc : 0.0);
-    const bool away = b[m] > 0;
-    const double x = (away ? -c[m] : s - b[m]) / (away ? b[m] + s : a[m]);
-    const double lo = x > 0 ? x : 0.0;
-    t[m] = lo < 1 ? lo : 1.0;
-  }
+  for (std::size_t m = 0; m < n; ++m) t[m] = exit_parameter(b[m], a[m], c[m]);
 }
 
 void CutTriangleBatch::reserve(std::size_t n) {
   if (n <= capacity_) return;
   capacity_ = 2 * n;
   lanes_.assign(lane_count * capacity_, 0.0);
-  redo_.assign(capacity_, 0.0);
+  pieces_.assign(5 * capacity_, 0.0);
 }
 
 void CutTriangleBatch::set(std::size_t m, const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside,
@@ -251,10 +237,18 @@ void CutTriangleBatch::set(std::size_t m, const Vec3& pk, const Vec3& pi, const 
 void CutTriangleBatch::areas(std::size_t n, const Vec3& center, double radius, double* out) {
   const double* l[lane_count];
   for (int k = 0; k < lane_count; ++k) l[k] = lane(k);
+  double* p = pieces_.data();
+  const Pieces pc{p, p + capacity_, p + 2 * capacity_, p + 3 * capacity_, p + 4 * capacity_};
   cut_kernel(n, l[kx], l[ky], l[kz], l[ix], l[iy], l[iz], l[jx], l[jy], l[jz], l[nx], l[ny], l[nz], l[area], l[ti],
-             l[tj], l[d2i], l[one], center[0], center[1], center[2], radius * radius, out, redo_.data());
-  for (std::size_t m = 0; m < n; ++m)
-    if (redo_[m] > 0) out[m] = cut_area_slow(l, m, center, radius);
+             l[tj], l[d2i], l[one], center[0], center[1], center[2], radius * radius, out, pc.redo, pc.polygon,
+             pc.major, pc.rho2, pc.z);
+  for (std::size_t m = 0; m < n; ++m) {
+    if (pc.redo[m] == 1)
+      out[m] = triangle_ball_area(Vec3(l[kx][m], l[ky][m], l[kz][m]), Vec3(l[ix][m], l[iy][m], l[iz][m]),
+                                  Vec3(l[jx][m], l[jy][m], l[jz][m]), center, radius);
+    else if (pc.redo[m] == 2)
+      out[m] = cut_area_from(pc.polygon[m], pc.rho2[m] * segment_asin(pc.z[m]), pc.major[m], pc.rho2[m], l[area][m]);
+  }
 }
 
 double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double d2_i,
@@ -279,9 +273,7 @@ double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const
   const int mask = (d2[0] <= r2) | (d2[1] <= r2) << 1 | (d2[2] <= r2) << 2;
   if (mask == 7) return 0.5 * len;
   if (mask == 0) return triangle_ball_area(a, b, c, center, radius);
-  // The lone vertex: the one inside, or the one outside.
-  const bool one = mask == 1 || mask == 2 || mask == 4;
-  const int k = one ? (mask == 1 ? 0 : mask == 2 ? 1 : 2) : (mask == 6 ? 0 : mask == 5 ? 1 : 2);
+  const auto [k, one] = lone_vertex(mask);
   const int i = (k + 1) % 3, j = (k + 2) % 3;
   // Exit parameters of edges k-i and k-j from their ends inside.
   auto exit_from = [&](int from, int to) {

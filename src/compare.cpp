@@ -88,8 +88,10 @@ const Mesh& cleaned(const Mesh& in, Mesh& copy, const char* which, std::vector<s
 
 constexpr int kStages = 7;
 
+// `seconds`: the stages already timed (the reference's, the connectivity).
 Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
-                         const std::vector<std::string>& cleaning, double adjacency_seconds, Clock::time_point start);
+                         const std::vector<std::string>& cleaning, const StageSeconds& seconds,
+                         Clock::time_point start);
 
 void report(const Options& o, const char* name, int index) {
   if (o.progress) o.progress(name, index, kStages);
@@ -197,11 +199,10 @@ Result compare(const PreparedReference& prepared, const Mesh& distorted) {
   if (dist.triangles.empty()) throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
   const auto t = Clock::now();
   const Adjacency adj = build_adjacency(dist);
-  Result res = compare_distorted(prepared, dist, adj, cleaning, since(t), start);
   // Only the stages run by this call: the reference's were timed when it was prepared.
-  res.seconds.adjacency -= prepared.seconds.adjacency;
-  res.seconds.curvature_reference = res.seconds.roughness = res.seconds.components = 0;
-  return res;
+  StageSeconds seconds;
+  seconds.adjacency = since(t);
+  return compare_distorted(prepared, dist, adj, cleaning, seconds, start);
 }
 
 Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options& o) {
@@ -218,16 +219,18 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
   Adjacency ref_adj, dist_adj;
   build_two(reference, distorted, ref_adj, dist_adj);
   const double adjacency_seconds = since(t);
-  PreparedReference prepared(reference, std::move(ref_adj), o);
-  prepared.seconds.adjacency = 0;
-  return compare_distorted(prepared, distorted, dist_adj, cleaning, adjacency_seconds, start);
+  const PreparedReference prepared(reference, std::move(ref_adj), o);
+  StageSeconds seconds = prepared.seconds;
+  seconds.adjacency = adjacency_seconds;  // both meshes, built together
+  return compare_distorted(prepared, distorted, dist_adj, cleaning, seconds, start);
 }
 
 namespace {
 
 // The distorted mesh's side, with its connectivity.
 Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
-                         const std::vector<std::string>& cleaning, double adjacency_seconds, Clock::time_point start) {
+                         const std::vector<std::string>& cleaning, const StageSeconds& seconds,
+                         Clock::time_point start) {
   const Mesh& reference = prepared.mesh();
   const Options& o = prepared.options;
   Result res;
@@ -235,8 +238,7 @@ Result compare_distorted(const PreparedReference& prepared, const Mesh& distorte
   res.warnings.insert(res.warnings.end(), prepared.warnings.begin(), prepared.warnings.end());
   if (auto w = alignment_warning(reference, distorted); !w.empty()) res.warnings.push_back(w);
   if (auto w = edge_warning("distorted", dist_adj); !w.empty()) res.warnings.push_back(w);
-  res.seconds = prepared.seconds;
-  res.seconds.adjacency += adjacency_seconds;
+  res.seconds = seconds;
   res.radius = prepared.radius;
   res.epsilon = prepared.epsilon;
   res.mean_ball_vertices = prepared.mean_ball_vertices;

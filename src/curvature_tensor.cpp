@@ -96,9 +96,6 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
 
 namespace {
 constexpr int kNext[3] = {1, 2, 0};
-// The lone vertex of a triangle by the mask of its vertices inside: the one
-// inside when one is, the one outside when two are.
-constexpr std::uint8_t kLone[8] = {0, 0, 1, 2, 2, 1, 0, 0};
 }  // namespace
 
 BallWorkspace::BallWorkspace(std::size_t vertices, std::size_t edges)
@@ -125,23 +122,11 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   ws.mark += 2;
   const std::uint32_t in_mark = ws.mark, out_mark = in_mark + 1;
   double* dist2 = ws.dist2.get();
-  // Area of a cut triangle inside the ball, once the crossing edges' exit
-  // parameters are known.
-  auto cut_area = [&](const BallWorkspace::Cut& cut) {
-    const Triangle& tri = mesh.triangles[cut.face];
-    const Index* fe = adj.face_edge.data() + 3 * static_cast<std::size_t>(cut.face);
-    const int k = cut.lone, i = kNext[k], j = kNext[i];
-    return cut_triangle_ball_area(points[tri[k]], points[tri[i]], points[tri[j]], cut.one_inside, dist2[tri[i]],
-                                  ws.edge_exit[fe[k]], ws.edge_exit[fe[j]], data.faces[cut.face].area,
-                                  data.faces[cut.face].normal, c, radius);
-  };
-  // The same for any triangle with a vertex inside (border strips).
+  // Area inside the ball of a triangle with a vertex inside (border strips):
+  // the same numbers as the walk's own clipping.
   auto face_area = [&](Index f) {
     const Triangle& tri = mesh.triangles[f];
-    const int mask = (dist2[tri[0]] <= r2) | (dist2[tri[1]] <= r2) << 1 | (dist2[tri[2]] <= r2) << 2;
-    if (mask == 7) return data.faces[f].area;
-    const bool one = mask == 1 || mask == 2 || mask == 4;
-    return cut_area({f, kLone[mask], one});
+    return cut_triangle_ball_area(points[tri[0]], points[tri[1]], points[tri[2]], c, radius);
   };
   // Symmetric accumulator: xx, yy, zz, xy, xz, yz.
   double t[6] = {0, 0, 0, 0, 0, 0};
@@ -195,7 +180,8 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
         }
         if (!owns) continue;
         if (cut_count == ws.cut.size()) ws.cut.resize(2 * cut_count);
-        ws.cut[cut_count++] = {f, kLone[mask], mask == 1 || mask == 2 || mask == 4};
+        const LoneVertex lone = lone_vertex(mask);
+        ws.cut[cut_count++] = {f, static_cast<std::uint8_t>(lone.k), lone.one_inside};
       }
     }
     if (st.on_border && compensate_borders) {
@@ -270,8 +256,6 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   BallTensor out;
   out.area = area;
   out.vertices = inside_count;
-  // The clipped edges and triangles, in loops of their own (no branches
-  // between them: their square roots and divisions overlap).
   if (area > 0) {
     const double inv = 1.0 / area;
     out.tensor << t[0], t[3], t[4], t[3], t[1], t[5], t[4], t[5], t[2];

@@ -21,11 +21,26 @@ double triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
 // Exit point of a segment p + t (q - p) from p inside the ball to q outside:
 // the larger root t in [0, 1] of |m + t d|^2 = r^2, with b = m.d, a = |d|^2,
 // c = |m|^2 - r^2 <= 0 (m = p - centre). The form without cancellation.
+// Written with selections only, so that loops over it vectorise.
 inline double exit_parameter(double b, double a, double c) {
-  const double s = std::sqrt(std::max(0.0, b * b - a * c));
+  const double disc = b * b - a * c;
+  const double s = std::sqrt(disc > 0 ? disc : 0.0);
   const bool away = b > 0;
   const double t = (away ? -c : s - b) / (away ? b + s : a);
-  return std::clamp(t, 0.0, 1.0);
+  const double lo = t > 0 ? t : 0.0;
+  return lo < 1 ? lo : 1.0;
+}
+
+// The lone vertex of a triangle with one or two vertices inside, from the
+// mask of its vertices inside (bit k for vertex k): the one inside when one
+// is (one_inside), the one outside when two are.
+struct LoneVertex {
+  int k;
+  bool one_inside;
+};
+inline LoneVertex lone_vertex(int mask) {
+  constexpr int kLone[8] = {0, 0, 1, 2, 2, 1, 0, 0};
+  return {kLone[mask & 7], mask == 1 || mask == 2 || mask == 4};
 }
 
 // The same for n segments at once (the ~70 edges that leave a ball): the
@@ -62,7 +77,7 @@ class CutTriangleBatch {
 
  private:
   std::size_t capacity_ = 0;
-  std::vector<double> lanes_, redo_;
+  std::vector<double> lanes_, pieces_;
   double* lane(int l) { return lanes_.data() + static_cast<std::size_t>(l) * capacity_; }
 };
 
