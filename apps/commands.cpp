@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <charconv>
 #include <optional>
+#include <exception>
+#include <thread>
+#include <utility>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -30,6 +33,31 @@ Loaded load(const std::string& path, const Common& common) {
   Loaded l;
   l.mesh = read_mesh(path, &l.report);
   print_warnings(l.report.warnings, common);
+  return l;
+}
+
+// Two files read at once (reading is one thread each); errors and warnings
+// come as if they were read one after the other.
+std::pair<Loaded, Loaded> load_two(const std::string& first, const std::string& second, const Common& common) {
+  std::pair<Loaded, Loaded> l;
+  std::exception_ptr failure;
+  std::thread other([&] {
+    try {
+      l.second.mesh = read_mesh(second, &l.second.report);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  try {
+    l.first.mesh = read_mesh(first, &l.first.report);
+  } catch (...) {
+    other.join();
+    throw;
+  }
+  other.join();
+  print_warnings(l.first.report.warnings, common);
+  if (failure) std::rethrow_exception(failure);
+  print_warnings(l.second.report.warnings, common);
   return l;
 }
 
@@ -133,8 +161,7 @@ void print_distances(const SurfaceDistance& d) {
 int run_compare(const CompareArgs& a, const Common& common) {
   const std::vector<MetricKind> metrics = parse_metrics(a.metrics);
   auto wants = [&](MetricKind m) { return std::find(metrics.begin(), metrics.end(), m) != metrics.end(); };
-  const Loaded ref = load(a.reference, common);
-  const Loaded dist = load(a.distorted, common);
+  const auto [ref, dist] = load_two(a.reference, a.distorted, common);
   std::optional<SurfaceDistance> geometric;
   if (wants(MetricKind::hausdorff) || wants(MetricKind::rms)) geometric = surface_distance(ref.mesh, dist.mesh, a.sampling);
   if (!wants(MetricKind::tpdm)) {

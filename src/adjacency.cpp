@@ -1,6 +1,7 @@
 #include "tpdm/adjacency.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace tpdm {
 
@@ -108,6 +109,12 @@ Adjacency build_adjacency(const Mesh& mesh) {
     }
   }
   return adj;
+}
+
+bool same_connectivity(const Mesh& a, const Mesh& b) {
+  return a.points.size() == b.points.size() && a.triangles.size() == b.triangles.size() &&
+         (a.triangles.empty() ||
+          std::memcmp(a.triangles.data(), b.triangles.data(), a.triangles.size() * sizeof(Triangle)) == 0);
 }
 
 EdgeCounts count_edges(const Adjacency& adjacency) {

@@ -197,10 +197,12 @@ Result compare(const PreparedReference& prepared, const Mesh& distorted) {
   Mesh copy;
   const Mesh& dist = cleaned(distorted, copy, "distorted", cleaning);
   if (dist.triangles.empty()) throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
-  const auto t = Clock::now();
-  const Adjacency adj = build_adjacency(dist);
   // Only the stages run by this call: the reference's were timed when it was prepared.
   StageSeconds seconds;
+  if (same_connectivity(prepared.mesh(), dist))
+    return compare_distorted(prepared, dist, prepared.adjacency, cleaning, seconds, start);
+  const auto t = Clock::now();
+  const Adjacency adj = build_adjacency(dist);
   seconds.adjacency = since(t);
   return compare_distorted(prepared, dist, adj, cleaning, seconds, start);
 }
@@ -216,13 +218,16 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
     throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
   report(o, "connectivity", 0);
   const auto t = Clock::now();
+  // One adjacency for both when the connectivity is the same, else both built together.
+  const bool shared = same_connectivity(reference, distorted);
   Adjacency ref_adj, dist_adj;
-  build_two(reference, distorted, ref_adj, dist_adj);
+  if (shared) ref_adj = build_adjacency(reference);
+  else build_two(reference, distorted, ref_adj, dist_adj);
   const double adjacency_seconds = since(t);
   const PreparedReference prepared(reference, std::move(ref_adj), o);
   StageSeconds seconds = prepared.seconds;
-  seconds.adjacency = adjacency_seconds;  // both meshes, built together
-  return compare_distorted(prepared, distorted, dist_adj, cleaning, seconds, start);
+  seconds.adjacency = adjacency_seconds;
+  return compare_distorted(prepared, distorted, shared ? prepared.adjacency : dist_adj, cleaning, seconds, start);
 }
 
 namespace {

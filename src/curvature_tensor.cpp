@@ -1,7 +1,6 @@
 // Eq. 1 (Cohen-Steiner and Morvan) and the principal curvatures of Section 2.3.
 #include "tpdm/curvature_tensor.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -278,10 +277,74 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   return out;
 }
 
+namespace {
+
+// One Jacobi rotation: zeroes o = B(p, q) (opr = B(p, r), oqr = B(q, r)),
+// turning the eigenvector estimates vp, vq with it. Rutishauser's form
+// (|t| <= 1). Where theta^2 + 1 rounds to theta^2, t = o / h directly; where
+// 1 + t^2 rounds to 1, c = 1: no square roots in the last sweeps.
+inline void jacobi_rotate(double& dp, double& dq, double& o, double& opr, double& oqr, double* vp, double* vq) {
+  if (o == 0) return;
+  const double h = dq - dp;
+  double t;
+  if (std::abs(o) < 1e-20 * std::abs(h)) {
+    t = o / h;
+  } else {
+    const double theta = 0.5 * h / o;
+    t = 1 / (std::abs(theta) + std::sqrt(theta * theta + 1));
+    if (theta < 0) t = -t;
+  }
+  double c = 1, s = t;
+  if (!(std::abs(t) < 1e-8)) {
+    c = 1 / std::sqrt(t * t + 1);
+    s = t * c;
+  }
+  dp -= t * o;
+  dq += t * o;
+  o = 0;
+  const double a = opr, b = oqr;
+  opr = c * a - s * b;
+  oqr = s * a + c * b;
+  for (int i = 0; i < 3; ++i) {
+    const double x = vp[i], y = vq[i];
+    vp[i] = c * x - s * y;
+    vq[i] = s * x + c * y;
+  }
+}
+
+// Eigenvalues (lambda) and unit eigenvectors (columns of V) of the symmetric
+// T: cyclic Jacobi started in a frame (t1, t2, n) of the vertex normal, where
+// T is nearly diagonal already (2-3 sweeps). Backward stable; where two
+// eigenvalues coincide (a cylinder's normal and axis), the frame's axes stay.
+void symmetric_eigen(const Mat3& T, const Vec3& normal, Vec3& lambda, Mat3& V) {
+  const double len = normal.norm();
+  const Vec3 n = len > 0 && std::isfinite(len) ? Vec3(normal / len) : Vec3::UnitZ();
+  // Orthonormal frame of n (Duff et al. 2017).
+  const double sign = std::copysign(1.0, n[2]);
+  const double a = -1.0 / (sign + n[2]);
+  const double b = n[0] * n[1] * a;
+  V.col(0) = Vec3(1.0 + sign * n[0] * n[0] * a, sign * b, -sign * n[0]);
+  V.col(1) = Vec3(b, sign + n[1] * n[1] * a, -n[1]);
+  V.col(2) = n;
+  const Mat3 B = V.transpose() * T * V;
+  double d0 = B(0, 0), d1 = B(1, 1), d2 = B(2, 2), o01 = B(0, 1), o02 = B(0, 2), o12 = B(1, 2);
+  double *c0 = V.col(0).data(), *c1 = V.col(1).data(), *c2 = V.col(2).data();
+  for (int sweep = 0; sweep < 16; ++sweep) {
+    const double off = o01 * o01 + o02 * o02 + o12 * o12;
+    if (!(off > 1e-36 * (d0 * d0 + d1 * d1 + d2 * d2))) break;
+    jacobi_rotate(d0, d1, o01, o02, o12, c0, c1);
+    jacobi_rotate(d0, d2, o02, o01, o12, c0, c2);
+    jacobi_rotate(d1, d2, o12, o01, o02, c1, c2);
+  }
+  lambda = Vec3(d0, d1, d2);
+}
+
+}  // namespace
+
 Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
-  Eigen::SelfAdjointEigenSolver<Mat3> solver(tensor);
-  const Vec3 lambda = solver.eigenvalues();
-  const Mat3& vec = solver.eigenvectors();
+  Vec3 lambda;
+  Mat3 vec;
+  symmetric_eigen(tensor, normal, lambda, vec);
   int in = 0;
   double best = -1;
   for (int k = 0; k < 3; ++k) {
@@ -315,7 +378,20 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
   field.kmax.assign(nv, 0.0);
   field.dmin.assign(nv, Vec3::UnitX());
   field.dmax.assign(nv, Vec3::UnitY());
-  field.normal = vertex_normals(mesh);
+  // vertex_normals(mesh), in parallel: each vertex adds its triangles in
+  // the same order (face_index is in triangle order), so the same bits.
+  field.normal.resize(nv);
+#pragma omp parallel for schedule(static, 4096)
+  for (std::size_t v = 0; v < nv; ++v) {
+    Vec3 n = Vec3::Zero();
+    for (Index f : adj.faces(static_cast<Index>(v))) {
+      const Triangle& t = mesh.triangles[f];
+      const Vec3& a = mesh.points[t[0]];
+      n += (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a);
+    }
+    const double len = n.norm();
+    field.normal[v] = len > 0 ? Vec3(n / len) : n;
+  }
   field.ball_size.assign(nv, 0);
 #pragma omp parallel
   {

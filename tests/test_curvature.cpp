@@ -351,3 +351,43 @@ TEST(Curvature, NormalIsTheEigenvectorAlignedWithTheVertexNormal) {
   EXPECT_NEAR(p.kmax, 1.0, 1e-12);
   EXPECT_NEAR(p.kmin, 2e-9, 1e-15);
 }
+
+TEST(Curvature, PrincipalCurvaturesAreAnExactEigendecomposition) {
+  // Random tensors R diag(k1, k2, k3) R^T, with coinciding and vanishing
+  // eigenvalue pairs (umbilics, cylinders), seen from vertex normals up to
+  // 0.3 rad away from the tensor's normal, and with no normal at all: the
+  // amplitudes are the tangent eigenvalues to rounding, the directions
+  // orthonormal eigenvectors.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 2000; ++i) {
+    const Mat3 q = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
+    const double k1 = u(rng);
+    const double k2 = i % 4 == 0 ? k1 * (1 + 1e-10 * u(rng)) : i % 4 == 1 ? 1e-12 * u(rng) : u(rng);
+    const double kn = 1e-3 * u(rng);
+    const Mat3 t = q * Vec3(k1, k2, kn).asDiagonal() * q.transpose();
+    const double tilt = 0.3 * (i % 5) / 4.0;
+    const Vec3 normal = i % 97 == 0 ? Vec3::Zero() : Vec3(q.col(2) + tilt * Vec3(g(rng), g(rng), g(rng)).normalized());
+    const Principal p = principal_curvatures(t, normal);
+    if (normal.squaredNorm() == 0) continue;  // a frame of its own: only no crash
+    EXPECT_NEAR(p.kmin, std::min(std::abs(k1), std::abs(k2)), 1e-14) << i;
+    EXPECT_NEAR(p.kmax, std::max(std::abs(k1), std::abs(k2)), 1e-14) << i;
+    EXPECT_NEAR(p.dmin.norm(), 1.0, 1e-14) << i;
+    EXPECT_NEAR(p.dmax.norm(), 1.0, 1e-14) << i;
+    EXPECT_NEAR(p.dmin.dot(p.dmax), 0.0, 1e-14) << i;
+    // T d = lambda d for both directions (lambda up to sign: |lambda| is the amplitude).
+    EXPECT_LT(std::min((t * p.dmin - p.kmax * p.dmin).norm(), (t * p.dmin + p.kmax * p.dmin).norm()), 1e-14) << i;
+    EXPECT_LT(std::min((t * p.dmax - p.kmin * p.dmax).norm(), (t * p.dmax + p.kmin * p.dmax).norm()), 1e-14) << i;
+  }
+}
+
+TEST(Curvature, FieldNormalsAreTheVertexNormals) {
+  // Computed per vertex in parallel, they must be vertex_normals' bits.
+  for (const Mesh& m : {torus(3.0, 1.0, 60, 20), hemisphere(1.0, 12, 40)}) {
+    const CurvatureField f = curvature_tensors(m, 0.05 * box_diagonal(m));
+    const std::vector<Vec3> expected = vertex_normals(m);
+    ASSERT_EQ(f.normal.size(), expected.size());
+    for (std::size_t v = 0; v < expected.size(); ++v) EXPECT_EQ(f.normal[v], expected[v]) << v;
+  }
+}

@@ -52,6 +52,11 @@ struct Adjacency {
 // Linear in the mesh size (counting sort by smaller endpoint).
 Adjacency build_adjacency(const Mesh& mesh);
 
+// Whether a and b have the same vertex count and the same triangles, in the
+// same order: then one's adjacency is the other's (noise, quantization,
+// smoothing and watermarking keep the connectivity).
+bool same_connectivity(const Mesh& a, const Mesh& b);
+
 // Counts of edge kinds, for warnings.
 struct EdgeCounts {
   std::size_t interior = 0, border = 0, non_manifold = 0, inconsistent = 0;
