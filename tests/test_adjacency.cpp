@@ -1,6 +1,8 @@
 // Connectivity: edges, kinds, rings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "surfaces.hpp"
 #include "test_helpers.hpp"
 #include "tpdm/adjacency.hpp"
@@ -67,4 +69,21 @@ TEST(Adjacency, BorderEdgeFaceSitsInTheSlotOfItsDirection) {
     }
   }
   EXPECT_EQ(borders, 4u);
+}
+
+TEST(Adjacency, SameConnectivityMeansTheSameTrianglesAndVertexCount) {
+  const Mesh a = tpdm::test::torus(3.0, 1.0, 24, 8);
+  Mesh moved = a;
+  for (Vec3& p : moved.points) p *= 1.01;  // positions do not matter
+  EXPECT_TRUE(same_connectivity(a, moved));
+  EXPECT_TRUE(same_connectivity(Mesh{}, Mesh{}));
+  Mesh extra = a;
+  extra.points.emplace_back(0, 0, 0);  // one more (unreferenced) vertex
+  EXPECT_FALSE(same_connectivity(a, extra));
+  Mesh rotated = a;
+  std::rotate(rotated.triangles[5].begin(), rotated.triangles[5].begin() + 1, rotated.triangles[5].end());
+  EXPECT_FALSE(same_connectivity(a, rotated));  // the same triangle, written from another corner
+  Mesh fewer = a;
+  fewer.triangles.pop_back();
+  EXPECT_FALSE(same_connectivity(a, fewer));
 }

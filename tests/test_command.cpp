@@ -67,6 +67,11 @@ TEST(Command, BadInputExitsWithThreeAndNamesTheFileAndLine) {
   EXPECT_EQ(r.err, "tpdm: error: " + bad + ":6: vertex index 9 out of range [0, 3)\n");
   EXPECT_EQ(run("compare " + kBimba + " " + dir.file("missing.ply"), dir).code, 3);
   EXPECT_EQ(run("compare " + kBimba + " " + dir.write("x.stp", "x"), dir).code, 3);
+  // Both files bad (they are read at once): the reference's error, alone.
+  const Outcome both = run("compare " + dir.file("missing.off") + " " + bad, dir);
+  EXPECT_EQ(both.code, 3);
+  EXPECT_EQ(both.err.find(bad), std::string::npos) << both.err;
+  EXPECT_NE(both.err.find(dir.file("missing.off")), std::string::npos) << both.err;
 }
 
 TEST(Command, UnwritableOutputExitsWithFour) {

@@ -264,3 +264,27 @@ TEST(Metric, PreparedReferenceGivesTheSameBitsAsCompare) {
   }
   EXPECT_THROW(PreparedReference(Mesh{}), Error);
 }
+
+TEST(Metric, SharedConnectivityGivesTheBitsOfItsOwn) {
+  // A distorted copy with the reference's triangles uses the reference's
+  // connectivity; one unreferenced vertex more makes it build its own, which
+  // must give the same numbers.
+  const Mesh& b = bimba();
+  NoiseOptions n;
+  n.amplitude = 0.001;
+  const Mesh dist = add_noise(b, n);
+  Mesh dist_extra = dist;
+  dist_extra.points.push_back(dist.points[0]);
+  ASSERT_TRUE(same_connectivity(b, dist));
+  ASSERT_FALSE(same_connectivity(b, dist_extra));
+  Options o;
+  o.radius_ratio = 0.01;
+  const Result shared = compare(b, dist, o);
+  const Result own = compare(b, dist_extra, o);
+  EXPECT_EQ(shared.tpdm, own.tpdm);
+  EXPECT_EQ(shared.ltpdm, own.ltpdm);
+  EXPECT_GT(shared.tpdm, 0.0);
+  const PreparedReference prepared(b, o);
+  EXPECT_EQ(compare(prepared, dist).ltpdm, shared.ltpdm);
+  EXPECT_EQ(compare(prepared, dist_extra).ltpdm, shared.ltpdm);
+}
