@@ -155,14 +155,16 @@ inline double cut_area_from(double polygon, double segment, double major, double
 }
 
 // What the kernel leaves, per triangle: redo 0 (done), 1 (the far edge cuts
-// the disk: general clipping) or 2 (a long arc: asin), and the pieces that a
-// long arc needs.
+// the disk: general clipping) or 2 (a long arc: asin), the pieces that a
+// long arc needs, and the triangle's area.
 struct Pieces {
   double* redo;
   double* polygon;
   double* major;
   double* rho2;
   double* z;
+  double* area;
+  static constexpr int count = 6;
 };
 
 // The kernel: lanes in, areas out. Clones for AVX2 and the baseline, picked
@@ -172,25 +174,34 @@ __attribute__((target_clones("avx2", "default")))
 void cut_kernel(std::size_t n, const double* __restrict kx, const double* __restrict ky, const double* __restrict kz,
                 const double* __restrict ix, const double* __restrict iy, const double* __restrict iz,
                 const double* __restrict jx, const double* __restrict jy, const double* __restrict jz,
-                const double* __restrict nx, const double* __restrict ny, const double* __restrict nz,
-                const double* __restrict ar, const double* __restrict ti, const double* __restrict tj,
-                const double* __restrict d2i, const double* __restrict one, double cx, double cy, double cz,
-                double r2, double* __restrict out, double* __restrict redo, double* __restrict polygon_out,
-                double* __restrict major_out, double* __restrict rho2_out, double* __restrict z_out) {
+                const double* __restrict ti, const double* __restrict tj, const double* __restrict one, double cx,
+                double cy, double cz, double r2, double* __restrict out, double* __restrict redo,
+                double* __restrict polygon_out, double* __restrict major_out, double* __restrict rho2_out,
+                double* __restrict z_out, double* __restrict area_out) {
   for (std::size_t m = 0; m < n; ++m) {
+    // Area and unit normal from (p_i - p_k) x (p_j - p_k).
+    const double ax = ix[m] - kx[m], ay = iy[m] - ky[m], az = iz[m] - kz[m];
+    const double bx = jx[m] - kx[m], by = jy[m] - ky[m], bz = jz[m] - kz[m];
+    const double fx = ay * bz - az * by, fy = az * bx - ax * bz, fz = ax * by - ay * bx;
+    const double len = std::sqrt(fx * fx + fy * fy + fz * fz);
+    const double inv = len > 0 ? 1 / len : 0.0;
+    const double nx = fx * inv, ny = fy * inv, nz = fz * inv;
+    const double area = 0.5 * len;
     // The far edge i-j of a lone vertex inside must miss the disk, or the
     // boundary has more than one arc.
     const double dx = jx[m] - ix[m], dy = jy[m] - iy[m], dz = jz[m] - iz[m];
     const double dd = dx * dx + dy * dy + dz * dz;
-    const double md = (ix[m] - cx) * dx + (iy[m] - cy) * dy + (iz[m] - cz) * dz;
-    const bool far = (one[m] > 0) & (md < 0) & (md > -dd) & (d2i[m] * dd - md * md < r2 * dd);
+    const double mx = ix[m] - cx, my = iy[m] - cy, mz = iz[m] - cz;
+    const double md = mx * dx + my * dy + mz * dz;
+    const double d2i = mx * mx + my * my + mz * mz;
+    const bool far = (one[m] > 0) & (md < 0) & (md > -dd) & (d2i * dd - md * md < r2 * dd);
     // The exit points X, Y on the crossing edges, from their ends inside.
     const bool one_in = one[m] > 0;
     const double si = one_in ? ti[m] : 1 - ti[m], sj = one_in ? tj[m] : 1 - tj[m];
-    const double Xx = kx[m] + si * (ix[m] - kx[m]), Xy = ky[m] + si * (iy[m] - ky[m]), Xz = kz[m] + si * (iz[m] - kz[m]);
-    const double Yx = kx[m] + sj * (jx[m] - kx[m]), Yy = ky[m] + sj * (jy[m] - ky[m]), Yz = kz[m] + sj * (jz[m] - kz[m]);
-    const double polygon = ar[m] * (one_in ? ti[m] * tj[m] : 1 - (1 - ti[m]) * (1 - tj[m]));
-    const double h = (cx - kx[m]) * nx[m] + (cy - ky[m]) * ny[m] + (cz - kz[m]) * nz[m];
+    const double Xx = kx[m] + si * ax, Xy = ky[m] + si * ay, Xz = kz[m] + si * az;
+    const double Yx = kx[m] + sj * bx, Yy = ky[m] + sj * by, Yz = kz[m] + sj * bz;
+    const double polygon = area * (one_in ? ti[m] * tj[m] : 1 - (1 - ti[m]) * (1 - tj[m]));
+    const double h = (cx - kx[m]) * nx + (cy - ky[m]) * ny + (cz - kz[m]) * nz;
     const double rho2 = r2 - h * h;
     const bool disk = rho2 > 0;
     const double ex = Xx - Yx, ey = Xy - Yy, ez = Xz - Yz;
@@ -203,12 +214,13 @@ void cut_kernel(std::size_t n, const double* __restrict kx, const double* __rest
     const bool centre_on_k_side = (kx[m] - Mx) * (cx - Mx) + (ky[m] - My) * (cy - My) + (kz[m] - Mz) * (cz - Mz) > 0;
     // The arc lies away from a lone vertex inside, towards a lone vertex outside.
     const double major = disk & (one_in != centre_on_k_side) ? 1.0 : 0.0;
-    out[m] = cut_area_from(polygon, segment, major, disk ? rho2 : 0.0, ar[m]);
-    redo[m] = !(ar[m] > 0) ? 0.0 : far ? 1.0 : disk & !short_arc ? 2.0 : 0.0;
+    out[m] = cut_area_from(polygon, segment, major, disk ? rho2 : 0.0, area);
+    redo[m] = !(area > 0) ? 0.0 : far ? 1.0 : disk & !short_arc ? 2.0 : 0.0;
     polygon_out[m] = polygon;
     major_out[m] = major;
     rho2_out[m] = rho2;
     z_out[m] = z;
+    area_out[m] = area;
   }
 }
 
@@ -224,39 +236,39 @@ void CutTriangleBatch::reserve(std::size_t n) {
   if (n <= capacity_) return;
   capacity_ = 2 * n;
   lanes_.assign(lane_count * capacity_, 0.0);
-  pieces_.assign(5 * capacity_, 0.0);
+  pieces_.assign(Pieces::count * capacity_, 0.0);
 }
 
 void CutTriangleBatch::set(std::size_t m, const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside,
-                           double d2_i, double t_i, double t_j, double area_f, const Vec3& normal) {
-  const double values[lane_count] = {pk[0],     pk[1],     pk[2],  pi[0], pi[1], pi[2], pj[0], pj[1], pj[2],
-                                     normal[0], normal[1], normal[2], area_f, t_i, t_j, d2_i, one_inside ? 1.0 : 0.0};
+                           double t_i, double t_j) {
+  const double values[lane_count] = {pk[0], pk[1], pk[2], pi[0], pi[1], pi[2], pj[0],
+                                     pj[1], pj[2], t_i,   t_j,   one_inside ? 1.0 : 0.0};
   for (int l = 0; l < lane_count; ++l) lane(l)[m] = values[l];
 }
 
-void CutTriangleBatch::areas(std::size_t n, const Vec3& center, double radius, double* out) {
+void CutTriangleBatch::areas(std::size_t n, const Vec3& center, double radius, double* out, double* whole) {
   const double* l[lane_count];
   for (int k = 0; k < lane_count; ++k) l[k] = lane(k);
   double* p = pieces_.data();
-  const Pieces pc{p, p + capacity_, p + 2 * capacity_, p + 3 * capacity_, p + 4 * capacity_};
-  cut_kernel(n, l[kx], l[ky], l[kz], l[ix], l[iy], l[iz], l[jx], l[jy], l[jz], l[nx], l[ny], l[nz], l[area], l[ti],
-             l[tj], l[d2i], l[one], center[0], center[1], center[2], radius * radius, out, pc.redo, pc.polygon,
-             pc.major, pc.rho2, pc.z);
+  const std::size_t c = capacity_;
+  const Pieces pc{p, p + c, p + 2 * c, p + 3 * c, p + 4 * c, p + 5 * c};
+  cut_kernel(n, l[kx], l[ky], l[kz], l[ix], l[iy], l[iz], l[jx], l[jy], l[jz], l[ti], l[tj], l[one], center[0],
+             center[1], center[2], radius * radius, out, pc.redo, pc.polygon, pc.major, pc.rho2, pc.z, pc.area);
   for (std::size_t m = 0; m < n; ++m) {
     if (pc.redo[m] == 1)
       out[m] = triangle_ball_area(Vec3(l[kx][m], l[ky][m], l[kz][m]), Vec3(l[ix][m], l[iy][m], l[iz][m]),
                                   Vec3(l[jx][m], l[jy][m], l[jz][m]), center, radius);
     else if (pc.redo[m] == 2)
-      out[m] = cut_area_from(pc.polygon[m], pc.rho2[m] * segment_asin(pc.z[m]), pc.major[m], pc.rho2[m], l[area][m]);
+      out[m] = cut_area_from(pc.polygon[m], pc.rho2[m] * segment_asin(pc.z[m]), pc.major[m], pc.rho2[m], pc.area[m]);
   }
+  if (whole) std::copy_n(pc.area, n, whole);
 }
 
-double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double d2_i,
-                              double t_i, double t_j, double area, const Vec3& normal, const Vec3& center,
-                              double radius) {
+double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double t_i,
+                              double t_j, const Vec3& center, double radius) {
   thread_local CutTriangleBatch batch;
   batch.reserve(1);
-  batch.set(0, pk, pi, pj, one_inside, d2_i, t_i, t_j, area, normal);
+  batch.set(0, pk, pi, pj, one_inside, t_i, t_j);
   double out = 0;
   batch.areas(1, center, radius, &out);
   return out;
@@ -282,7 +294,7 @@ double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const
   };
   const double t_i = one ? exit_from(k, i) : exit_from(i, k);
   const double t_j = one ? exit_from(k, j) : exit_from(j, k);
-  return cut_triangle_ball_area(*p[k], *p[i], *p[j], one, d2[i], t_i, t_j, 0.5 * len, n / len, center, radius);
+  return cut_triangle_ball_area(*p[k], *p[i], *p[j], one, t_i, t_j, center, radius);
 }
 
 double segment_ball_length(const Vec3& p, const Vec3& q, const Vec3& center, double radius) {

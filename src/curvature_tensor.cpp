@@ -39,20 +39,6 @@ std::vector<double> dihedral_angles(const Mesh& mesh, const Adjacency& adj) {
   return beta;
 }
 
-std::vector<FaceData> face_geometry(const Mesh& mesh) {
-  const std::size_t nf = mesh.triangles.size();
-  std::vector<FaceData> g(nf);
-#pragma omp parallel for schedule(static)
-  for (std::size_t f = 0; f < nf; ++f) {
-    const Triangle& t = mesh.triangles[f];
-    const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
-    const double len = n.norm();
-    g[f].area = 0.5 * len;
-    g[f].normal = len > 0 ? Vec3(n / len) : Vec3::UnitZ();
-  }
-  return g;
-}
-
 BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
   BallData d;
   d.edge_weight = dihedral_angles(mesh, adj);
@@ -63,7 +49,6 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
     const double length = (mesh.points[b] - mesh.points[a]).norm();
     d.edge_weight[e] = length > 0 ? d.edge_weight[e] / length : 0.0;
   }
-  d.faces = face_geometry(mesh);
   const std::size_t nv = mesh.points.size();
   d.stars.resize(nv);
 #pragma omp parallel for schedule(static, 4096)
@@ -88,7 +73,11 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
       st.tensor[4] += s * u[0] * u[2];
       st.tensor[5] += s * u[1] * u[2];
     }
-    for (Index f : adj.faces(static_cast<Index>(v))) st.area += d.faces[f].area / 3.0;
+    for (Index f : adj.faces(static_cast<Index>(v))) {
+      const Triangle& t = mesh.triangles[f];
+      const Vec3& a = mesh.points[t[0]];
+      st.area += 0.5 * (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a).norm() / 3.0;
+    }
   }
   return d;
 }
@@ -238,20 +227,19 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   }
   // The cut triangles all at once (CutTriangleBatch), then their sum in order.
   ws.batch.reserve(cut_count);
-  if (ws.cut_area.size() < cut_count) ws.cut_area.resize(2 * cut_count);
+  if (ws.cut_area.size() < 2 * cut_count) ws.cut_area.resize(4 * cut_count);  // areas inside, then whole
   for (std::size_t i = 0; i < cut_count; ++i) {
     const Triangle& tri = mesh.triangles[cut[i].face];
     const Index* fe = adj.face_edge.data() + 3 * static_cast<std::size_t>(cut[i].face);
     const int k = cut[i].lone, a = kNext[k], b = kNext[a];
-    const FaceData& fd = data.faces[cut[i].face];
-    ws.batch.set(i, points[tri[k]], points[tri[a]], points[tri[b]], cut[i].one_inside, dist2[tri[a]],
-                 ws.edge_exit[fe[k]], ws.edge_exit[fe[b]], fd.area, fd.normal);
+    ws.batch.set(i, points[tri[k]], points[tri[a]], points[tri[b]], cut[i].one_inside, ws.edge_exit[fe[k]],
+                 ws.edge_exit[fe[b]]);
   }
-  ws.batch.areas(cut_count, c, radius, ws.cut_area.data());
-  for (std::size_t i = 0; i < cut_count; ++i) {
-    const double thirds = (cut[i].one_inside ? 1 : 2) * (data.faces[cut[i].face].area / 3.0);
-    area += ws.cut_area[i] - thirds;
-  }
+  double* const cut_area = ws.cut_area.data();
+  double* const whole = cut_area + ws.cut_area.size() / 2;
+  ws.batch.areas(cut_count, c, radius, cut_area, whole);
+  // Each vertex inside brought a third of the triangle's area: the part inside replaces them.
+  for (std::size_t i = 0; i < cut_count; ++i) area += cut_area[i] - (cut[i].one_inside ? 1 : 2) * (whole[i] / 3.0);
   BallTensor out;
   out.area = area;
   out.vertices = inside_count;

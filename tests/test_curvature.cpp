@@ -320,16 +320,15 @@ TEST(Curvature, CutTriangleBatchGivesTheSameBitsAsOneByOne) {
       return exit_parameter((from - center).dot(d), d.squaredNorm(), (from - center).squaredNorm() - radius * radius);
     };
     const double ti = one ? exit(pk, pi) : exit(pi, pk), tj = one ? exit(pk, pj) : exit(pj, pk);
-    const Vec3 n = (pi - pk).cross(pj - pk);
-    const double area = 0.5 * n.norm();
-    const double d2i = (pi - center).squaredNorm();
-    batch.set(expected.size(), pk, pi, pj, one, d2i, ti, tj, area, n.normalized());
-    expected.push_back(cut_triangle_ball_area(pk, pi, pj, one, d2i, ti, tj, area, n.normalized(), center, radius));
+    batch.set(expected.size(), pk, pi, pj, one, ti, tj);
+    expected.push_back(cut_triangle_ball_area(pk, pi, pj, one, ti, tj, center, radius));
   }
   ASSERT_EQ(expected.size(), 37u);
   std::vector<double> got(expected.size());
-  batch.areas(got.size(), center, radius, got.data());
+  std::vector<double> whole(expected.size());
+  batch.areas(got.size(), center, radius, got.data(), whole.data());
   for (std::size_t m = 0; m < got.size(); ++m) EXPECT_EQ(got[m], expected[m]) << "triangle " << m;
+  for (std::size_t m = 0; m < got.size(); ++m) EXPECT_LE(got[m], whole[m]) << "triangle " << m;
 }
 
 TEST(Curvature, SegmentClippedToTheBall) {

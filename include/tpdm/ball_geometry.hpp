@@ -51,16 +51,16 @@ void exit_parameters(std::size_t n, const double* b, const double* a, const doub
 // vertex k: inside with the two others outside (one_inside), or outside with
 // the two others inside; (k, i, j) run in the triangle's order. t_i and t_j
 // are the exit parameters of the crossing edges k-i and k-j, each from its
-// end inside; d2_i is |p_i - centre|^2; `area` and `normal` the triangle's
-// area and unit normal. The part inside is the polygon cut at the two exit
-// points X, Y, |f| t_i t_j (one vertex inside) or |f| (1 - (1 - t_i)(1 - t_j))
-// (two inside), plus the circular segment between the chord XY and the arc,
+// end inside. With |f| and n the triangle's area and unit normal, from
+// (p_i - p_k) x (p_j - p_k), the part inside is the polygon cut at the two
+// exit points X, Y, |f| t_i t_j (one vertex inside) or
+// |f| (1 - (1 - t_i)(1 - t_j)) (two inside), plus the circular segment
+// between the chord XY and the arc,
 //   rho^2 (asin s - s sqrt(1 - s^2)),  s = |XY| / (2 rho),  rho^2 = r^2 - h^2,
 // or the disk less it when the disk's centre lies beyond the chord. Falls
 // back to triangle_ball_area where the sphere cuts the far edge i-j too.
-double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double d2_i,
-                              double t_i, double t_j, double area, const Vec3& normal, const Vec3& center,
-                              double radius);
+double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double t_i,
+                              double t_j, const Vec3& center, double radius);
 
 // Many cut triangles at once (the ~70 of a ball), one lane per input: the
 // same numbers as cut_triangle_ball_area, computed for all of them in loops
@@ -68,12 +68,12 @@ double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bo
 class CutTriangleBatch {
  public:
   void reserve(std::size_t n);  // room for n triangles (what the lanes held is not kept when they grow)
-  void set(std::size_t m, const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double d2_i, double t_i,
-           double t_j, double area, const Vec3& normal);
-  // out[m] = the area inside the ball of triangle m, for m < n.
-  void areas(std::size_t n, const Vec3& center, double radius, double* out);
+  void set(std::size_t m, const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double t_i, double t_j);
+  // out[m] = the area inside the ball of triangle m, for m < n; whole[m],
+  // where asked for, the triangle's area (as the kernel computed it).
+  void areas(std::size_t n, const Vec3& center, double radius, double* out, double* whole = nullptr);
 
-  enum Lane { kx, ky, kz, ix, iy, iz, jx, jy, jz, nx, ny, nz, area, ti, tj, d2i, one, lane_count };
+  enum Lane { kx, ky, kz, ix, iy, iz, jx, jy, jz, ti, tj, one, lane_count };
 
  private:
   std::size_t capacity_ = 0;

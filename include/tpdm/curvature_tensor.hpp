@@ -41,14 +41,6 @@ std::vector<double> dihedral_angles(const Mesh& mesh, const Adjacency& adjacency
 // triangle (b, a, c2), in (-pi, pi]; the atan2 form.
 double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2);
 
-// Per-triangle data for the exact clipping by the ball: unit normal and
-// area, one record per triangle (read together in the walk).
-struct FaceData {
-  Vec3 normal;
-  double area;
-};
-std::vector<FaceData> face_geometry(const Mesh& mesh);
-
 // What a vertex brings to every ball that holds it: half of each incident
 // edge's term of eq. 1, a third of each incident triangle's area. The walk
 // adds these sums for every vertex inside and then corrects, at the
@@ -65,7 +57,6 @@ struct BallData {
   // beta(e) / |e|: an edge's term of eq. 1 clipped to a fraction s of its
   // length is s beta(e) / |e| d dᵀ, d = the edge's vector (either way).
   std::vector<double> edge_weight;
-  std::vector<FaceData> faces;
   std::vector<VertexStar> stars;
 };
 
@@ -102,7 +93,7 @@ struct BallWorkspace {
   std::vector<BorderEdge> border;               // border edges in the ball
   std::vector<double> edge_lanes;               // the crossing edges' vectors and exit terms, in lanes
   CutTriangleBatch batch;                       // the cut triangles' inputs, in lanes
-  std::vector<double> cut_area;                 // and their areas inside
+  std::vector<double> cut_area;                 // their areas inside (first half) and whole (second half)
   std::size_t vertices;
   std::uint32_t mark = 0;
 
