@@ -88,7 +88,6 @@ constexpr int kNext[3] = {1, 2, 0};
 
 BallWorkspace::BallWorkspace(std::size_t vertices, std::size_t edges)
     : stamp(static_cast<std::uint32_t*>(std::calloc(std::max<std::size_t>(vertices, 1), sizeof(std::uint32_t)))),
-      dist2(new double[std::max<std::size_t>(vertices, 1)]),
       edge_exit(new double[std::max<std::size_t>(edges, 1)]),
       queue(256),
       crossing(256),
@@ -109,7 +108,6 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   }
   ws.mark += 2;
   const std::uint32_t in_mark = ws.mark, out_mark = in_mark + 1;
-  double* dist2 = ws.dist2.get();
   // Area inside the ball of a triangle with a vertex inside (border strips):
   // the same numbers as the walk's own clipping.
   auto face_area = [&](Index f) {
@@ -123,7 +121,6 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   ws.border.clear();
   ws.queue[inside_count++] = v;
   stamp[v] = in_mark;
-  dist2[v] = 0;
   for (std::size_t qi = 0; qi < inside_count; ++qi) {
     const Index u = ws.queue[qi];
     // Every vertex inside brings its star: half of each edge, a third of each triangle.
@@ -144,7 +141,6 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
       if (s == in_mark) continue;
       if (s != out_mark) {
         const double d2 = (points[w] - c).squaredNorm();
-        dist2[w] = d2;
         if (d2 <= r2) {
           stamp[w] = in_mark;
           queue[inside_count++] = w;
@@ -201,7 +197,7 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     dz[i] = d[2];
     qb[i] = (pu - c).dot(d);
     qa[i] = d.squaredNorm();
-    qc[i] = dist2[u] - r2;
+    qc[i] = (pu - c).squaredNorm() - r2;  // the walk's inside test, again
   }
   double* const exit = qb;  // in place
   exit_parameters(crossing_count, qb, qa, qc, exit);

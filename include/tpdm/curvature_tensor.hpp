@@ -65,14 +65,12 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adjacency);
 // Reusable buffers of the ball walk (one per thread).
 struct BallWorkspace {
   // stamp[u] == mark when u is inside the current ball, mark + 1 when it was
-  // found outside (mark grows by 2 per ball); dist2[u] is then its squared
-  // distance to the centre. Only the stamps start at zero: the rest is
-  // written before it is read.
+  // found outside (mark grows by 2 per ball). Only the stamps start at zero:
+  // the rest is written before it is read.
   struct Free {
     void operator()(void* p) const { std::free(p); }
   };
   std::unique_ptr<std::uint32_t[], Free> stamp;  // calloc: zero pages without a pass
-  std::unique_ptr<double[]> dist2;
   std::unique_ptr<double[]> edge_exit;          // exit parameter of each edge leaving this ball
   std::vector<Index> queue;                     // vertices inside, in walk order (grown ahead)
   struct Crossing {
