@@ -95,7 +95,7 @@ json compare_files(const std::string& ref_path, const std::string& dist_path, co
 double mean_ball(const Mesh& m, double ratio) {
   const Adjacency adj = build_adjacency(m);
   const BallData data = ball_data(m, adj);
-  BallWorkspace ws(m.points.size(), adj.edge_count());
+  BallWorkspace ws(m.points.size());
   const std::size_t step = std::max<std::size_t>(1, m.points.size() / 2000);
   double s = 0, n = 0;
   for (std::size_t v = 0; v < m.points.size(); v += step, ++n)

@@ -10,8 +10,7 @@ namespace {
 struct HalfEdge {
   Index other;  // larger endpoint
   Index face;
-  bool forward;       // the triangle runs from the smaller to the larger endpoint
-  std::uint8_t side;  // the triangle's side (t[side], t[side + 1])
+  bool forward;  // the triangle runs from the smaller to the larger endpoint
 };
 
 }  // namespace
@@ -45,11 +44,10 @@ Adjacency build_adjacency(const Mesh& mesh) {
       const Triangle& t = mesh.triangles[f];
       for (int k = 0; k < 3; ++k) {
         const Index a = t[k], b = t[(k + 1) % 3];
-        half[fill[std::min(a, b)]++] = {std::max(a, b), static_cast<Index>(f), a < b, static_cast<std::uint8_t>(k)};
+        half[fill[std::min(a, b)]++] = {std::max(a, b), static_cast<Index>(f), a < b};
       }
     }
   }
-  adj.face_edge.resize(3 * nf);
   adj.edge_vertices.reserve(3 * nf / 2 + 16);
   adj.edge_faces.reserve(3 * nf / 2 + 16);
   adj.edge_kind.reserve(3 * nf / 2 + 16);
@@ -80,8 +78,6 @@ Adjacency build_adjacency(const Mesh& mesh) {
         kind = EdgeKind::non_manifold;
         faces = {it->face, kNoFace};
       }
-      const auto e = static_cast<Index>(adj.edge_vertices.size());
-      for (auto h = it; h != end; ++h) adj.face_edge[3 * static_cast<std::size_t>(h->face) + h->side] = e;
       adj.edge_vertices.push_back({static_cast<Index>(v), it->other});
       adj.edge_faces.push_back(faces);
       adj.edge_kind.push_back(kind);

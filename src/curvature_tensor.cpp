@@ -86,9 +86,9 @@ namespace {
 constexpr int kNext[3] = {1, 2, 0};
 }  // namespace
 
-BallWorkspace::BallWorkspace(std::size_t vertices, std::size_t edges)
+BallWorkspace::BallWorkspace(std::size_t vertices)
     : stamp(static_cast<std::uint32_t*>(std::calloc(std::max<std::size_t>(vertices, 1), sizeof(std::uint32_t)))),
-      edge_exit(new double[std::max<std::size_t>(edges, 1)]),
+      first_crossing(new Index[std::max<std::size_t>(vertices, 1)]),
       queue(256),
       crossing(256),
       cut(256),
@@ -134,6 +134,7 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     Index* queue = ws.queue.data();
     BallWorkspace::Crossing* crossing = ws.crossing.data();
     const Index regular = st.regular;
+    ws.first_crossing[u] = static_cast<Index>(crossing_count);  // u's crossing edges follow, together
     for (Index k = ring_begin; k < ring_end; ++k) {
       // Inside test, once per vertex and ball; vertices found inside join the walk.
       const Index w = adj.ring_vertex[k];
@@ -182,8 +183,6 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   // square roots and divisions overlap). A triangle the sphere cuts has one
   // side that leaves the ball in its own order (inside end first): it is
   // found from that edge, as the edge's triangle on that side, once.
-  if (cut_count + crossing_count > ws.cut.size()) ws.cut.resize(2 * (cut_count + crossing_count));
-  BallWorkspace::Cut* cut = ws.cut.data();
   if (ws.edge_lanes.size() < 6 * crossing_count) ws.edge_lanes.resize(12 * crossing_count);
   double* const lane = ws.edge_lanes.data();
   double *dx = lane, *dy = dx + crossing_count, *dz = dy + crossing_count;
@@ -201,10 +200,31 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   }
   double* const exit = qb;  // in place
   exit_parameters(crossing_count, qb, qa, qc, exit);
+  // The exit parameter of edge y-z (y inside, z outside): y's crossing edges
+  // lie together from first_crossing[y]; each edge leaves the ball once.
+  const BallWorkspace::Crossing* const crossing = ws.crossing.data();
+  auto exit_of = [&](Index y, Index z) {
+    for (std::size_t j = ws.first_crossing[y]; j < crossing_count && crossing[j].inside == y; ++j)
+      if (crossing[j].outside == z) return exit[j];
+    const Vec3 d = points[z] - points[y];  // not reached on a mesh: the same number, computed
+    return exit_parameter((points[y] - c).dot(d), d.squaredNorm(), (points[y] - c).squaredNorm() - r2);
+  };
+  // The triangles found around irregular vertices first (the order of the
+  // sum), then one per crossing edge, each set from its lone vertex.
+  const std::size_t cuts = cut_count + crossing_count;
+  ws.batch.reserve(cuts);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < cut_count; ++i) {
+    const BallWorkspace::Cut& cu = ws.cut[i];
+    const Triangle& tri = mesh.triangles[cu.face];
+    const Index pk = tri[cu.lone], pi = tri[kNext[cu.lone]], pj = tri[kNext[kNext[cu.lone]]];
+    const double ti = cu.one_inside ? exit_of(pk, pi) : exit_of(pi, pk);
+    const double tj = cu.one_inside ? exit_of(pk, pj) : exit_of(pj, pk);
+    ws.batch.set(n++, points[pk], points[pi], points[pj], cu.one_inside, ti, tj);
+  }
   for (std::size_t i = 0; i < crossing_count; ++i) {
-    const auto [u, w, e, regular] = ws.crossing[i];
+    const auto [u, w, e, regular] = crossing[i];
     const double te = exit[i];
-    ws.edge_exit[e] = te;
     const double s_e = (te - 0.5) * data.edge_weight[e];
     const double d[3] = {dx[i], dy[i], dz[i]};
     t[0] += s_e * d[0] * d[0];
@@ -215,27 +235,21 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     t[5] += s_e * d[1] * d[2];
     const Index f = adj.edge_faces[e][u > w];  // the side where the edge runs u -> w
     if (!regular || f == kNoFace) continue;
-    // f runs u -> w -> x: the lone vertex is u when x is outside, w when x is inside.
+    // f runs u -> w -> x. x outside: the lone vertex is u, (k, i, j) = (u, w, x);
+    // x inside: it is w, (k, i, j) = (w, x, u).
     const Triangle& tri = mesh.triangles[f];
     const int k = (tri[1] == u) + 2 * (tri[2] == u);
-    const bool x_inside = stamp[tri[kNext[kNext[k]]]] == in_mark;
-    cut[cut_count++] = {f, static_cast<std::uint8_t>(x_inside ? kNext[k] : k), !x_inside};
+    const Index x = tri[kNext[kNext[k]]];
+    if (stamp[x] == in_mark) ws.batch.set(n++, points[w], points[x], points[u], false, exit_of(x, w), te);
+    else ws.batch.set(n++, points[u], points[w], points[x], true, te, exit_of(u, x));
   }
   // The cut triangles all at once (CutTriangleBatch), then their sum in order.
-  ws.batch.reserve(cut_count);
-  if (ws.cut_area.size() < 2 * cut_count) ws.cut_area.resize(4 * cut_count);  // areas inside, then whole
-  for (std::size_t i = 0; i < cut_count; ++i) {
-    const Triangle& tri = mesh.triangles[cut[i].face];
-    const Index* fe = adj.face_edge.data() + 3 * static_cast<std::size_t>(cut[i].face);
-    const int k = cut[i].lone, a = kNext[k], b = kNext[a];
-    ws.batch.set(i, points[tri[k]], points[tri[a]], points[tri[b]], cut[i].one_inside, ws.edge_exit[fe[k]],
-                 ws.edge_exit[fe[b]]);
-  }
+  if (ws.cut_area.size() < 2 * n) ws.cut_area.resize(4 * n);  // areas inside, then whole
   double* const cut_area = ws.cut_area.data();
   double* const whole = cut_area + ws.cut_area.size() / 2;
-  ws.batch.areas(cut_count, c, radius, cut_area, whole);
+  ws.batch.areas(n, c, radius, cut_area, whole);
   // Each vertex inside brought a third of the triangle's area: the part inside replaces them.
-  for (std::size_t i = 0; i < cut_count; ++i) area += cut_area[i] - (cut[i].one_inside ? 1 : 2) * (whole[i] / 3.0);
+  for (std::size_t i = 0; i < n; ++i) area += cut_area[i] - (ws.batch.one_inside(i) ? 1 : 2) * (whole[i] / 3.0);
   BallTensor out;
   out.area = area;
   out.vertices = inside_count;
@@ -379,7 +393,7 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
   field.ball_size.assign(nv, 0);
 #pragma omp parallel
   {
-    BallWorkspace ws(nv, adj.edge_count());
+    BallWorkspace ws(nv);
 #pragma omp for schedule(dynamic, 512)
     for (std::size_t v = 0; v < nv; ++v) {
       if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;  // unreferenced

@@ -133,7 +133,7 @@ TEST(Curvature, BallInsideTheOneRingMatchesEquationOneByHand) {
     m.triangles.push_back({0, static_cast<Index>(1 + k), static_cast<Index>(1 + (k + 1) % n)});
   const Adjacency adj = build_adjacency(m);
   const double r = 0.4;
-  BallWorkspace ws(m.points.size(), adj.edge_count());
+  BallWorkspace ws(m.points.size());
   const BallTensor b = curvature_tensor_at(m, adj, ball_data(m, adj), 0, r, ws);
 
   Mat3 expected = Mat3::Zero();
@@ -205,7 +205,7 @@ TEST(Curvature, BallWalkMatchesEquationOneOnClosedOpenAndDefectiveMeshes) {
   for (const Mesh& m : meshes) {
     const Adjacency adj = build_adjacency(m);
     const BallData data = ball_data(m, adj);
-    BallWorkspace ws(m.points.size(), adj.edge_count());
+    BallWorkspace ws(m.points.size());
     for (double r : {0.1234, 0.2517, 0.5071}) {
       for (Index v = 0; v < m.points.size(); v += 7) {
         const BallTensor walk = curvature_tensor_at(m, adj, data, v, r, ws, false);

@@ -34,9 +34,6 @@ struct Adjacency {
   // Triangles around vertex v: face_offset[v] .. face_offset[v+1] in face_index.
   std::vector<Index> face_offset, face_index;
 
-  // The edge of side (t[k], t[k+1]) of triangle f: face_edge[3 f + k].
-  std::vector<Index> face_edge;
-
   std::size_t edge_count() const { return edge_vertices.size(); }
   std::span<const Index> neighbours(Index v) const {
     return {ring_vertex.data() + ring_offset[v], ring_vertex.data() + ring_offset[v + 1]};

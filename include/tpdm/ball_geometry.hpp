@@ -72,6 +72,7 @@ class CutTriangleBatch {
   // out[m] = the area inside the ball of triangle m, for m < n; whole[m],
   // where asked for, the triangle's area (as the kernel computed it).
   void areas(std::size_t n, const Vec3& center, double radius, double* out, double* whole = nullptr);
+  bool one_inside(std::size_t m) const { return lanes_[static_cast<std::size_t>(one) * capacity_ + m] > 0; }
 
   enum Lane { kx, ky, kz, ix, iy, iz, jx, jy, jz, ti, tj, one, lane_count };
 

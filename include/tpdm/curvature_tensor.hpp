@@ -71,7 +71,7 @@ struct BallWorkspace {
     void operator()(void* p) const { std::free(p); }
   };
   std::unique_ptr<std::uint32_t[], Free> stamp;  // calloc: zero pages without a pass
-  std::unique_ptr<double[]> edge_exit;          // exit parameter of each edge leaving this ball
+  std::unique_ptr<Index[]> first_crossing;      // where a vertex inside has its crossing edges
   std::vector<Index> queue;                     // vertices inside, in walk order (grown ahead)
   struct Crossing {
     Index inside, outside, edge, regular;  // regular: the inside end's star is (VertexStar)
@@ -82,7 +82,7 @@ struct BallWorkspace {
     std::uint8_t lone;        // its lone vertex (0, 1, 2 in the triangle),
     std::uint8_t one_inside;  // inside (the others outside) or outside
   };
-  std::vector<Cut> cut;
+  std::vector<Cut> cut;                         // those found around irregular vertices
   struct BorderEdge {
     Vec3 direction;
     Index face;
@@ -95,7 +95,7 @@ struct BallWorkspace {
   std::size_t vertices;
   std::uint32_t mark = 0;
 
-  BallWorkspace(std::size_t vertices, std::size_t edges);
+  explicit BallWorkspace(std::size_t vertices);
 };
 
 struct BallTensor {
