@@ -236,12 +236,14 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
     const Index f = adj.edge_faces[e][u > w];  // the side where the edge runs u -> w
     if (!regular || f == kNoFace) continue;
     // f runs u -> w -> x. x outside: the lone vertex is u, (k, i, j) = (u, w, x);
-    // x inside: it is w, (k, i, j) = (w, x, u).
+    // x inside: it is w, (k, i, j) = (w, x, u). Selections, not branches
+    // (x's side is a coin toss).
     const Triangle& tri = mesh.triangles[f];
-    const int k = (tri[1] == u) + 2 * (tri[2] == u);
-    const Index x = tri[kNext[kNext[k]]];
-    if (stamp[x] == in_mark) ws.batch.set(n++, points[w], points[x], points[u], false, exit_of(x, w), te);
-    else ws.batch.set(n++, points[u], points[w], points[x], true, te, exit_of(u, x));
+    const Index x = tri[0] + tri[1] + tri[2] - u - w;  // the third vertex (modular sums)
+    const bool x_in = stamp[x] == in_mark;
+    const double other = exit_of(x_in ? x : u, x_in ? w : x);  // the other crossing edge
+    const Index pk = x_in ? w : u, pi = x_in ? x : w, pj = x_in ? u : x;
+    ws.batch.set(n++, points[pk], points[pi], points[pj], !x_in, x_in ? other : te, x_in ? te : other);
   }
   // The cut triangles all at once (CutTriangleBatch), then their sum in order.
   if (ws.cut_area.size() < 2 * n) ws.cut_area.resize(4 * n);  // areas inside, then whole
