@@ -239,13 +239,6 @@ void CutTriangleBatch::reserve(std::size_t n) {
   pieces_.assign(Pieces::count * capacity_, 0.0);
 }
 
-void CutTriangleBatch::set(std::size_t m, const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside,
-                           double t_i, double t_j) {
-  const double values[lane_count] = {pk[0], pk[1], pk[2], pi[0], pi[1], pi[2], pj[0],
-                                     pj[1], pj[2], t_i,   t_j,   one_inside ? 1.0 : 0.0};
-  for (int l = 0; l < lane_count; ++l) lane(l)[m] = values[l];
-}
-
 void CutTriangleBatch::areas(std::size_t n, const Vec3& center, double radius, double* out, double* whole) {
   const double* l[lane_count];
   for (int k = 0; k < lane_count; ++k) l[k] = lane(k);

@@ -68,7 +68,14 @@ double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bo
 class CutTriangleBatch {
  public:
   void reserve(std::size_t n);  // room for n triangles (what the lanes held is not kept when they grow)
-  void set(std::size_t m, const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double t_i, double t_j);
+  void set(std::size_t m, const Vec3& pk, const Vec3& pi, const Vec3& pj, bool one_inside, double t_i, double t_j) {
+    double* const p = lanes_.data() + m;
+    const std::size_t c = capacity_;
+    p[kx * c] = pk[0], p[ky * c] = pk[1], p[kz * c] = pk[2];
+    p[ix * c] = pi[0], p[iy * c] = pi[1], p[iz * c] = pi[2];
+    p[jx * c] = pj[0], p[jy * c] = pj[1], p[jz * c] = pj[2];
+    p[ti * c] = t_i, p[tj * c] = t_j, p[one * c] = one_inside ? 1.0 : 0.0;
+  }
   // out[m] = the area inside the ball of triangle m, for m < n; whole[m],
   // where asked for, the triangle's area (as the kernel computed it).
   void areas(std::size_t n, const Vec3& center, double radius, double* out, double* whole = nullptr);
