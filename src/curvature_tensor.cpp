@@ -18,36 +18,42 @@ double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& 
   return std::atan2(e.dot(n1.cross(n2)) / e.norm(), n1.dot(n2));
 }
 
+namespace {
+
+// beta(e) of an interior edge, 0 for the others.
+double edge_dihedral_angle(const Mesh& mesh, const Adjacency& adj, std::size_t e) {
+  if (adj.edge_kind[e] != EdgeKind::interior) return 0;
+  const auto [ia, ib] = adj.edge_vertices[e];
+  // edge_faces[e][0] runs a->b, edge_faces[e][1] runs b->a.
+  auto opposite = [&](Index f) {
+    const Triangle& t = mesh.triangles[f];
+    for (Index v : t)
+      if (v != ia && v != ib) return v;
+    return t[0];
+  };
+  return dihedral_angle(mesh.points[ia], mesh.points[ib], mesh.points[opposite(adj.edge_faces[e][0])],
+                        mesh.points[opposite(adj.edge_faces[e][1])]);
+}
+
+}  // namespace
+
 std::vector<double> dihedral_angles(const Mesh& mesh, const Adjacency& adj) {
   const std::size_t ne = adj.edge_count();
   std::vector<double> beta(ne);
 #pragma omp parallel for schedule(static)
-  for (std::size_t e = 0; e < ne; ++e) {
-    beta[e] = 0;
-    if (adj.edge_kind[e] != EdgeKind::interior) continue;
-    const auto [ia, ib] = adj.edge_vertices[e];
-    // edge_faces[e][0] runs a->b, edge_faces[e][1] runs b->a.
-    auto opposite = [&](Index f) {
-      const Triangle& t = mesh.triangles[f];
-      for (Index v : t)
-        if (v != ia && v != ib) return v;
-      return t[0];
-    };
-    beta[e] = dihedral_angle(mesh.points[ia], mesh.points[ib], mesh.points[opposite(adj.edge_faces[e][0])],
-                             mesh.points[opposite(adj.edge_faces[e][1])]);
-  }
+  for (std::size_t e = 0; e < ne; ++e) beta[e] = edge_dihedral_angle(mesh, adj, e);
   return beta;
 }
 
 BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
   BallData d;
-  d.edge_weight = dihedral_angles(mesh, adj);
   const std::size_t ne = adj.edge_count();
+  d.edge_weight.resize(ne);
 #pragma omp parallel for schedule(static)
   for (std::size_t e = 0; e < ne; ++e) {
     const auto [a, b] = adj.edge_vertices[e];
     const double length = (mesh.points[b] - mesh.points[a]).norm();
-    d.edge_weight[e] = length > 0 ? d.edge_weight[e] / length : 0.0;
+    d.edge_weight[e] = length > 0 ? edge_dihedral_angle(mesh, adj, e) / length : 0.0;
   }
   const std::size_t nv = mesh.points.size();
   d.stars.resize(nv);

@@ -80,12 +80,15 @@ std::size_t drop_degenerate_triangles(Mesh& mesh) {
 
 std::size_t count_degenerate_triangles(const Mesh& mesh) {
   std::size_t n = 0;
-  for (const Triangle& t : mesh.triangles) n += is_degenerate(mesh, t);
+  const std::size_t nf = mesh.triangles.size();
+#pragma omp parallel for schedule(static) reduction(+ : n)
+  for (std::size_t f = 0; f < nf; ++f) n += is_degenerate(mesh, mesh.triangles[f]);
   return n;
 }
 
 std::vector<double> triangle_areas(const Mesh& mesh) {
   std::vector<double> area(mesh.triangles.size());
+#pragma omp parallel for schedule(static)
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
     const Vec3& a = mesh.points[t[0]];
