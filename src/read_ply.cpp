@@ -2,6 +2,7 @@
 // "vertex" and the index list ("vertex_indices" or "vertex_index") of "face";
 // every other element and property is parsed and skipped.
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -214,6 +215,84 @@ class ValueSource {
   BinaryReader binary_;
 };
 
+// The common binary layout, read straight from the bytes: the file's byte
+// order is the machine's, a vertex element of fixed-size records (x, y, z
+// float or double) then a face element whose only property is its index list
+// of 32-bit integers, every face a triangle. Anything else, or anything
+// wrong (a bad index, a non-finite value, a short file), returns false with
+// the builder untouched, and the general reader takes over and reports it.
+bool read_plain_binary(std::string_view bytes, const Header& h, const Layout& l, MeshBuilder& builder) {
+  if (h.format == Header::Format::ascii || (h.format == Header::Format::big) != (std::endian::native == std::endian::big))
+    return false;
+  if (h.elements.size() != 2 || l.vertex_element != 0 || l.face_element != 1) return false;
+  const PlyElement& ve = h.elements[0];
+  const PlyElement& fe = h.elements[1];
+  // Every floating-point property is checked (as the general reader does), x, y, z kept.
+  std::size_t record = 0, offset[3] = {0, 0, 0};
+  bool wide[3] = {true, true, true};
+  std::vector<std::pair<std::size_t, bool>> floats;  // offset, double
+  for (std::size_t k = 0; k < ve.properties.size(); ++k) {
+    const PlyProperty& p = ve.properties[k];
+    if (p.is_list) return false;
+    const bool is_float = p.type == PlyType::float32 || p.type == PlyType::float64;
+    for (int a = 0; a < 3; ++a)
+      if (static_cast<int>(k) == (a == 0 ? l.x : a == 1 ? l.y : l.z)) {
+        if (!is_float) return false;
+        offset[a] = record;
+        wide[a] = p.type == PlyType::float64;
+      }
+    if (is_float) floats.emplace_back(record, p.type == PlyType::float64);
+    record += type_size(p.type);
+  }
+  if (fe.properties.size() != 1) return false;
+  const PlyProperty& list = fe.properties[0];
+  if (list.type != PlyType::int32 && list.type != PlyType::uint32) return false;
+  const std::size_t count_size = type_size(list.count_type);
+  if (is_integer_type(list.count_type) == false || count_size > 4) return false;
+  const std::size_t nv = ve.count, nf = fe.count;
+  const char* p = bytes.data() + h.body_offset;
+  const char* const end = bytes.data() + bytes.size();
+  if (static_cast<std::size_t>(end - p) / (record ? record : 1) < nv) return false;
+  if (static_cast<std::size_t>(end - p) - nv * record < nf * (count_size + 12)) return false;
+  Mesh& m = builder.mesh();
+  m.points.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v, p += record) {
+    for (const auto& [at, is_double] : floats) {
+      double x;
+      if (is_double) {
+        std::memcpy(&x, p + at, 8);
+      } else {
+        float f;
+        std::memcpy(&f, p + at, 4);
+        x = f;
+      }
+      if (!std::isfinite(x)) return m.points.clear(), false;
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (wide[a]) {
+        std::memcpy(&m.points[v][a], p + offset[a], 8);
+      } else {
+        float f;
+        std::memcpy(&f, p + offset[a], 4);
+        m.points[v][a] = f;
+      }
+    }
+  }
+  m.triangles.resize(nf);
+  for (std::size_t f = 0; f < nf; ++f, p += count_size + 12) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, p, count_size);  // little-endian: the low bytes
+    if (n != 3 || (list.count_type == PlyType::int8 && n > 127)) return m.points.clear(), m.triangles.clear(), false;
+    std::uint32_t idx[3];
+    std::memcpy(idx, p + count_size, 12);
+    for (std::uint32_t i : idx)
+      if (i >= nv) return m.points.clear(), m.triangles.clear(), false;  // negative int32 too
+    m.triangles[f] = {idx[0], idx[1], idx[2]};
+  }
+  builder.count_polygons(nf);
+  return true;
+}
+
 }  // namespace
 
 Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* report) {
@@ -233,6 +312,7 @@ Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* repo
   }
   const std::size_t nv = h.elements[static_cast<std::size_t>(l.vertex_element)].count;
   MeshBuilder builder(name);
+  if (read_plain_binary(bytes, h, l, builder)) return builder.finish(report);
   builder.reserve(nv, h.elements[static_cast<std::size_t>(l.face_element)].count * 2);
   ValueSource src(bytes, h, name);
   std::vector<Index> polygon;

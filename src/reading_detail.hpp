@@ -100,6 +100,7 @@ class MeshBuilder {
   void add_point(const Vec3& p) { mesh_.points.push_back(p); }
   // Indices must be valid vertex indices (checked by the reader, which knows the line).
   void add_polygon(std::span<const Index> polygon);
+  void count_polygons(std::size_t n) { polygons_ += n; }  // faces set directly in mesh()
 
   // Drops degenerate triangles, counts unreferenced vertices, rejects empty meshes.
   Mesh finish(ReadReport* report);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <random>
 #include <thread>
+#include <vector>
 
 #include <sys/stat.h>
 
@@ -64,6 +65,43 @@ std::string ply_big_endian_triangle() {
   return s;
 }
 
+// Binary little-endian PLY: float x, y, z, a uchar and a float property per
+// vertex, faces as lists of int (the layout read straight from the bytes).
+std::string ply_little_endian(const std::vector<Vec3>& points, const std::vector<std::vector<std::int32_t>>& faces,
+                              float quality = 0.5f) {
+  std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(points.size()) +
+                  "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty float "
+                  "quality\nelement face " + std::to_string(faces.size()) +
+                  "\nproperty list uchar int vertex_indices\nend_header\n";
+  auto put = [&](const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); };
+  for (const Vec3& v : points) {
+    for (int k = 0; k < 3; ++k) {
+      const float c = static_cast<float>(v[k]);
+      put(&c, 4);
+    }
+    s += '\x7f';
+    put(&quality, 4);
+  }
+  for (const auto& f : faces) {
+    s += static_cast<char>(f.size());
+    for (std::int32_t i : f) put(&i, 4);
+  }
+  return s;
+}
+
+std::string ply_ascii(const std::vector<Vec3>& points, const std::vector<std::vector<std::int32_t>>& faces) {
+  std::string s = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(points.size()) +
+                  "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                  std::to_string(faces.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const Vec3& v : points) s += std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + "\n";
+  for (const auto& f : faces) {
+    s += std::to_string(f.size());
+    for (std::int32_t i : f) s += " " + std::to_string(i);
+    s += "\n";
+  }
+  return s;
+}
+
 }  // namespace
 
 TEST(Reading, RoundTripEveryFormat) {
@@ -92,6 +130,30 @@ TEST(Reading, ExtensionIsCaseInsensitive) {
   TempDir dir;
   write_mesh(test::tetrahedron(), dir.file("T.OFF"));
   EXPECT_EQ(read_mesh(dir.file("T.OFF")).triangles.size(), 4u);
+}
+
+TEST(Reading, PlyLittleEndianGivesWhatTheGeneralReaderGives) {
+  // Triangles only: read straight from the bytes; a quad among them: the
+  // general reader (fan); both as the same file in ascii.
+  TempDir dir;
+  const std::vector<Vec3> points = {{0, 0, 0}, {1.5, 0, 0}, {0, 2.25, -1}, {1, 1, 0.5}};
+  for (const auto& faces : {std::vector<std::vector<std::int32_t>>{{0, 1, 2}, {1, 3, 2}},
+                            std::vector<std::vector<std::int32_t>>{{0, 1, 2}, {0, 1, 3, 2}}}) {
+    ReadReport binary_report, ascii_report;
+    const Mesh binary = read_mesh(dir.write("le.ply", ply_little_endian(points, faces)), &binary_report);
+    const Mesh ascii = read_mesh(dir.write("a.ply", ply_ascii(points, faces)), &ascii_report);
+    expect_same(binary, ascii);
+    EXPECT_EQ(binary_report.polygons, ascii_report.polygons);
+    EXPECT_EQ(binary.points[1], Vec3(1.5, 0, 0));
+  }
+  // Its errors are the general reader's.
+  const std::vector<Vec3> tri = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  expect_input_error(dir, "r.ply", ply_little_endian(tri, {{0, 1, 7}}), ": face 0: vertex index 7 out of range", "");
+  expect_input_error(dir, "m.ply", ply_little_endian(tri, {{0, -1, 2}}), ": face 0: vertex index -1 out of range", "");
+  expect_input_error(dir, "n.ply", ply_little_endian(tri, {{0, 1, 2}}, std::nanf("")), ": non-finite value", "");
+  expect_input_error(dir, "s.ply", ply_little_endian(tri, {{0, 1}}), ": face with 2 vertices", "");
+  const std::string whole = ply_little_endian(tri, {{0, 1, 2}});
+  expect_input_error(dir, "t.ply", whole.substr(0, whole.size() - 2), ": truncated file", "");
 }
 
 TEST(Reading, PlyBigEndianWithExtraProperty) {
