@@ -7,8 +7,6 @@
 #include <algorithm>
 #include <charconv>
 #include <optional>
-#include <exception>
-#include <thread>
 #include <utility>
 #include <cstdio>
 #include <filesystem>
@@ -36,29 +34,12 @@ Loaded load(const std::string& path, const Common& common) {
   return l;
 }
 
-// Two files read at once (reading is one thread each); errors and warnings
-// come as if they were read one after the other.
+// Both files at once (read_mesh_pair); warnings in the files' order.
 std::pair<Loaded, Loaded> load_two(const std::string& first, const std::string& second, const Common& common) {
-  std::pair<Loaded, Loaded> l;
-  std::exception_ptr failure;
-  std::thread other([&] {
-    try {
-      l.second.mesh = read_mesh(second, &l.second.report);
-    } catch (...) {
-      failure = std::current_exception();
-    }
-  });
-  try {
-    l.first.mesh = read_mesh(first, &l.first.report);
-  } catch (...) {
-    other.join();
-    throw;
-  }
-  other.join();
-  print_warnings(l.first.report.warnings, common);
-  if (failure) std::rethrow_exception(failure);
-  print_warnings(l.second.report.warnings, common);
-  return l;
+  MeshPair m = read_mesh_pair(first, second);
+  print_warnings(m.first_report.warnings, common);
+  print_warnings(m.second_report.warnings, common);
+  return {Loaded{std::move(m.first), std::move(m.first_report)}, Loaded{std::move(m.second), std::move(m.second_report)}};
 }
 
 nlohmann::json mesh_json(const std::string& path, const Mesh& m) {

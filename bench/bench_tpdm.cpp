@@ -78,8 +78,11 @@ json compare_files(const std::string& ref_path, const std::string& dist_path, co
   json j;
   const auto start = Clock::now();
   Mesh ref, dist;
-  j["read_reference"] = timed([&] { ref = read_mesh(ref_path); });
-  j["read_distorted"] = timed([&] { dist = read_mesh(dist_path); });
+  j["read"] = timed([&] {  // both files at once, as the command reads them
+    MeshPair pair = read_mesh_pair(ref_path, dist_path);
+    ref = std::move(pair.first);
+    dist = std::move(pair.second);
+  });
   Result r;
   j["compare"] = timed([&] { r = compare(ref, dist); });
   j["write_map"] = timed([&] { write_distance_map(ref, r.ltpdm, 0, r.ltpdm_max, map_path); });
@@ -193,7 +196,7 @@ int main(int argc, char** argv) {
       const double total = (*j)["end_to_end"];
       std::printf("%9zu %6.1f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %8.3f %8.3f %9.3f %8.0f %s\n",
                   (*j)["vertices"].get<std::size_t>(), (*j)["mean_ball_vertices"].get<double>(),
-                  (*j)["read_reference"].get<double>() + (*j)["read_distorted"].get<double>(),
+                  (*j)["read"].get<double>(),
                   s["curvature_reference"].get<double>(), s["curvature_distorted"].get<double>(),
                   s["roughness"].get<double>(), s["matching"].get<double>(), s["distance"].get<double>(),
                   s["components"].get<double>(), (*j)["write_map"].get<double>(), (*j)["compare"].get<double>(), total,

@@ -3,7 +3,9 @@
 #include <cctype>
 #include <cstdio>
 #include <fast_float/fast_float.h>
+#include <exception>
 #include <memory>
+#include <thread>
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -133,6 +135,27 @@ class MappedFile {
 };
 
 }  // namespace
+
+MeshPair read_mesh_pair(const std::string& first, const std::string& second) {
+  MeshPair pair;
+  std::exception_ptr failure;
+  std::thread other([&] {
+    try {
+      pair.second = read_mesh(second, &pair.second_report);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  try {
+    pair.first = read_mesh(first, &pair.first_report);
+  } catch (...) {
+    other.join();
+    throw;
+  }
+  other.join();
+  if (failure) std::rethrow_exception(failure);
+  return pair;
+}
 
 Mesh read_mesh(const std::string& path, ReadReport* report) {
   const MeshFormat format = format_from_path(path);

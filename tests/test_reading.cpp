@@ -370,3 +370,27 @@ TEST(ReadingFuzz, MutatedFilesNeverCrash) {
   EXPECT_GT(parsed, 100u);
   EXPECT_GT(rejected, 100u);
 }
+
+TEST(Reading, PairIsReadAsIfInTurn) {
+  TempDir dir;
+  const std::string good = dir.write("g.ply", ply_little_endian({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}));
+  const std::string bad = dir.write("b.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n");
+  const std::string missing = dir.file("missing.obj");
+  const MeshPair pair = read_mesh_pair(good, dir.write("q.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3\n"));
+  expect_same(pair.first, read_mesh(good));
+  EXPECT_EQ(pair.second.triangles.size(), 2u);
+  EXPECT_EQ(pair.second_report.polygons, 1u);
+  auto error_of = [&](const std::string& a, const std::string& b) {
+    try {
+      read_mesh_pair(a, b);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of(bad, good).find(bad + ":6:"), std::string::npos);
+  EXPECT_NE(error_of(good, bad).find(bad + ":6:"), std::string::npos);
+  const std::string both = error_of(missing, bad);
+  EXPECT_NE(both.find(missing), std::string::npos) << both;
+  EXPECT_EQ(both.find(bad), std::string::npos) << both;
+}

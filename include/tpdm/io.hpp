@@ -26,6 +26,15 @@ struct ReadReport {
 // index out of range, face with fewer than 3 vertices, empty mesh.
 Mesh read_mesh(const std::string& path, ReadReport* report = nullptr);
 
+// Two files read at once, one thread each (a comparison's reference and
+// distorted mesh). Errors come as if they were read in turn: the first
+// file's, when both fail.
+struct MeshPair {
+  Mesh first, second;
+  ReadReport first_report, second_report;
+};
+MeshPair read_mesh_pair(const std::string& first, const std::string& second);
+
 // Parses a file already in memory; `name` is used in messages.
 Mesh parse_mesh(std::string_view bytes, MeshFormat format, const std::string& name,
                 ReadReport* report = nullptr);
