@@ -79,11 +79,7 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
       st.tensor[4] += s * u[0] * u[2];
       st.tensor[5] += s * u[1] * u[2];
     }
-    for (Index f : adj.faces(static_cast<Index>(v))) {
-      const Triangle& t = mesh.triangles[f];
-      const Vec3& a = mesh.points[t[0]];
-      st.area += 0.5 * (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a).norm() / 3.0;
-    }
+    for (Index f : adj.faces(static_cast<Index>(v))) st.area += 0.5 * area_vector(mesh, mesh.triangles[f]).norm() / 3.0;
   }
   return d;
 }
@@ -390,11 +386,7 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
 #pragma omp parallel for schedule(static, 4096)
   for (std::size_t v = 0; v < nv; ++v) {
     Vec3 n = Vec3::Zero();
-    for (Index f : adj.faces(static_cast<Index>(v))) {
-      const Triangle& t = mesh.triangles[f];
-      const Vec3& a = mesh.points[t[0]];
-      n += (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a);
-    }
+    for (Index f : adj.faces(static_cast<Index>(v))) n += area_vector(mesh, mesh.triangles[f]);
     const double len = n.norm();
     field.normal[v] = len > 0 ? Vec3(n / len) : n;
   }

@@ -90,9 +90,7 @@ std::vector<double> triangle_areas(const Mesh& mesh) {
   std::vector<double> area(mesh.triangles.size());
 #pragma omp parallel for schedule(static)
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const Triangle& t = mesh.triangles[f];
-    const Vec3& a = mesh.points[t[0]];
-    area[f] = 0.5 * (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a).norm();
+    area[f] = 0.5 * area_vector(mesh, mesh.triangles[f]).norm();
   }
   return area;
 }
@@ -100,8 +98,7 @@ std::vector<double> triangle_areas(const Mesh& mesh) {
 std::vector<Vec3> vertex_normals(const Mesh& mesh) {
   std::vector<Vec3> normal(mesh.points.size(), Vec3::Zero());
   for (const Triangle& t : mesh.triangles) {
-    const Vec3& a = mesh.points[t[0]];
-    const Vec3 n = (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a);  // 2 * area * unit normal
+    const Vec3 n = area_vector(mesh, t);
     for (Index v : t) normal[v] += n;
   }
   for (Vec3& n : normal) {

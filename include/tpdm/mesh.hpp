@@ -54,7 +54,13 @@ bool is_degenerate(const Mesh& mesh, const Triangle& t);
 std::size_t drop_degenerate_triangles(Mesh& mesh);
 std::size_t count_degenerate_triangles(const Mesh& mesh);
 
-// Area of each triangle.
+// (p1 - p0) x (p2 - p0): twice the area times the unit normal.
+inline Vec3 area_vector(const Mesh& mesh, const Triangle& t) {
+  const Vec3& a = mesh.points[t[0]];
+  return (mesh.points[t[1]] - a).cross(mesh.points[t[2]] - a);
+}
+
+// Area of each triangle (half the norm of its area vector).
 std::vector<double> triangle_areas(const Mesh& mesh);
 
 // Area-weighted vertex normals (unit; zero for unreferenced vertices).
