@@ -281,10 +281,7 @@ double cut_triangle_ball_area(const Vec3& a, const Vec3& b, const Vec3& c, const
   const auto [k, one] = lone_vertex(mask);
   const int i = (k + 1) % 3, j = (k + 2) % 3;
   // Exit parameters of edges k-i and k-j from their ends inside.
-  auto exit_from = [&](int from, int to) {
-    const Vec3 d = *p[to] - *p[from];
-    return exit_parameter((*p[from] - center).dot(d), d.squaredNorm(), d2[from] - r2);
-  };
+  auto exit_from = [&](int from, int to) { return exit_parameter(exit_terms(*p[from], *p[to], center, r2)); };
   const double t_i = one ? exit_from(k, i) : exit_from(i, k);
   const double t_j = one ? exit_from(k, j) : exit_from(j, k);
   return cut_triangle_ball_area(*p[k], *p[i], *p[j], one, t_i, t_j, center, radius);

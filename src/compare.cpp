@@ -2,7 +2,6 @@
 #include "tpdm/compare.hpp"
 
 #include <chrono>
-#include <exception>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -95,28 +94,6 @@ Result compare_distorted(const PreparedReference& prepared, const Mesh& distorte
 
 void report(const Options& o, const char* name, int index) {
   if (o.progress) o.progress(name, index, kStages);
-}
-
-// Connectivity of two meshes at once (each build is serial).
-void build_two(const Mesh& a, const Mesh& b, Adjacency& adj_a, Adjacency& adj_b) {
-  std::exception_ptr failure[2];
-#pragma omp parallel sections num_threads(2) if (thread_count() > 1)
-  {
-#pragma omp section
-    try {
-      adj_a = build_adjacency(a);
-    } catch (...) {
-      failure[0] = std::current_exception();
-    }
-#pragma omp section
-    try {
-      adj_b = build_adjacency(b);
-    } catch (...) {
-      failure[1] = std::current_exception();
-    }
-  }
-  for (const auto& f : failure)
-    if (f) std::rethrow_exception(f);
 }
 
 }  // namespace
@@ -222,7 +199,7 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
   const bool shared = same_connectivity(reference, distorted);
   Adjacency ref_adj, dist_adj;
   if (shared) ref_adj = build_adjacency(reference);
-  else build_two(reference, distorted, ref_adj, dist_adj);
+  else run_both([&] { ref_adj = build_adjacency(reference); }, [&] { dist_adj = build_adjacency(distorted); });
   const double adjacency_seconds = since(t);
   const PreparedReference prepared(reference, std::move(ref_adj), o);
   StageSeconds seconds = prepared.seconds;

@@ -190,15 +190,13 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   double *dx = lane, *dy = dx + crossing_count, *dz = dy + crossing_count;
   double *qb = dz + crossing_count, *qa = qb + crossing_count, *qc = qa + crossing_count;
   for (std::size_t i = 0; i < crossing_count; ++i) {
-    const auto [u, w, e, regular] = ws.crossing[i];
-    const Vec3& pu = points[u];
-    const Vec3 d = points[w] - pu;
-    dx[i] = d[0];
-    dy[i] = d[1];
-    dz[i] = d[2];
-    qb[i] = (pu - c).dot(d);
-    qa[i] = d.squaredNorm();
-    qc[i] = (pu - c).squaredNorm() - r2;  // the walk's inside test, again
+    const ExitTerms q = exit_terms(points[ws.crossing[i].inside], points[ws.crossing[i].outside], c, r2);
+    dx[i] = q.d[0];
+    dy[i] = q.d[1];
+    dz[i] = q.d[2];
+    qb[i] = q.b;
+    qa[i] = q.a;
+    qc[i] = q.c;  // the walk's inside test, again
   }
   double* const exit = qb;  // in place
   exit_parameters(crossing_count, qb, qa, qc, exit);
@@ -208,8 +206,7 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   auto exit_of = [&](Index y, Index z) {
     for (std::size_t j = ws.first_crossing[y]; j < crossing_count && crossing[j].inside == y; ++j)
       if (crossing[j].outside == z) return exit[j];
-    const Vec3 d = points[z] - points[y];  // not reached on a mesh: the same number, computed
-    return exit_parameter((points[y] - c).dot(d), d.squaredNorm(), (points[y] - c).squaredNorm() - r2);
+    return exit_parameter(exit_terms(points[y], points[z], c, r2));  // not reached on a mesh: the same number
   };
   // The triangles found around irregular vertices first (the order of the
   // sum), then one per crossing edge, each set from its lone vertex.
@@ -380,16 +377,7 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
   field.kmax.assign(nv, 0.0);
   field.dmin.assign(nv, Vec3::UnitX());
   field.dmax.assign(nv, Vec3::UnitY());
-  // vertex_normals(mesh), in parallel: each vertex adds its triangles in
-  // the same order (face_index is in triangle order), so the same bits.
-  field.normal.resize(nv);
-#pragma omp parallel for schedule(static, 4096)
-  for (std::size_t v = 0; v < nv; ++v) {
-    Vec3 n = Vec3::Zero();
-    for (Index f : adj.faces(static_cast<Index>(v))) n += area_vector(mesh, mesh.triangles[f]);
-    const double len = n.norm();
-    field.normal[v] = len > 0 ? Vec3(n / len) : n;
-  }
+  field.normal = vertex_normals(mesh, adj);
   field.ball_size.assign(nv, 0);
 #pragma omp parallel
   {

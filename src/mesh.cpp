@@ -1,5 +1,7 @@
 #include "tpdm/mesh.hpp"
 
+#include "tpdm/adjacency.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <limits>
@@ -95,15 +97,31 @@ std::vector<double> triangle_areas(const Mesh& mesh) {
   return area;
 }
 
+namespace {
+Vec3 unit_or_zero(const Vec3& n) {
+  const double len = n.norm();
+  return len > 0 ? Vec3(n / len) : n;
+}
+}  // namespace
+
 std::vector<Vec3> vertex_normals(const Mesh& mesh) {
   std::vector<Vec3> normal(mesh.points.size(), Vec3::Zero());
   for (const Triangle& t : mesh.triangles) {
     const Vec3 n = area_vector(mesh, t);
     for (Index v : t) normal[v] += n;
   }
-  for (Vec3& n : normal) {
-    const double len = n.norm();
-    if (len > 0) n /= len;
+  for (Vec3& n : normal) n = unit_or_zero(n);
+  return normal;
+}
+
+std::vector<Vec3> vertex_normals(const Mesh& mesh, const Adjacency& adj) {
+  const std::size_t nv = mesh.points.size();
+  std::vector<Vec3> normal(nv);
+#pragma omp parallel for schedule(static, 4096)
+  for (std::size_t v = 0; v < nv; ++v) {
+    Vec3 n = Vec3::Zero();
+    for (Index f : adj.faces(static_cast<Index>(v))) n += area_vector(mesh, mesh.triangles[f]);
+    normal[v] = unit_or_zero(n);
   }
   return normal;
 }

@@ -231,12 +231,13 @@ bool read_plain_binary(std::string_view bytes, const Header& h, const Layout& l,
   std::size_t record = 0, offset[3] = {0, 0, 0};
   bool wide[3] = {true, true, true};
   std::vector<std::pair<std::size_t, bool>> floats;  // offset, double
+  const int axis[3] = {l.x, l.y, l.z};
   for (std::size_t k = 0; k < ve.properties.size(); ++k) {
     const PlyProperty& p = ve.properties[k];
     if (p.is_list) return false;
     const bool is_float = p.type == PlyType::float32 || p.type == PlyType::float64;
     for (int a = 0; a < 3; ++a)
-      if (static_cast<int>(k) == (a == 0 ? l.x : a == 1 ? l.y : l.z)) {
+      if (static_cast<int>(k) == axis[a]) {
         if (!is_float) return false;
         offset[a] = record;
         wide[a] = p.type == PlyType::float64;
@@ -248,45 +249,43 @@ bool read_plain_binary(std::string_view bytes, const Header& h, const Layout& l,
   const PlyProperty& list = fe.properties[0];
   if (list.type != PlyType::int32 && list.type != PlyType::uint32) return false;
   const std::size_t count_size = type_size(list.count_type);
-  if (is_integer_type(list.count_type) == false || count_size > 4) return false;
+  if (!is_integer_type(list.count_type) || count_size > 4) return false;
   const std::size_t nv = ve.count, nf = fe.count;
   const char* p = bytes.data() + h.body_offset;
   const char* const end = bytes.data() + bytes.size();
   if (static_cast<std::size_t>(end - p) / (record ? record : 1) < nv) return false;
   if (static_cast<std::size_t>(end - p) - nv * record < nf * (count_size + 12)) return false;
   Mesh& m = builder.mesh();
+  auto give_up = [&m] {
+    m.points.clear();
+    m.triangles.clear();
+    return false;
+  };
+  auto value = [](const char* at, bool is_double) {
+    if (is_double) {
+      double x;
+      std::memcpy(&x, at, 8);
+      return x;
+    }
+    float f;
+    std::memcpy(&f, at, 4);
+    return static_cast<double>(f);
+  };
   m.points.resize(nv);
   for (std::size_t v = 0; v < nv; ++v, p += record) {
-    for (const auto& [at, is_double] : floats) {
-      double x;
-      if (is_double) {
-        std::memcpy(&x, p + at, 8);
-      } else {
-        float f;
-        std::memcpy(&f, p + at, 4);
-        x = f;
-      }
-      if (!std::isfinite(x)) return m.points.clear(), false;
-    }
-    for (int a = 0; a < 3; ++a) {
-      if (wide[a]) {
-        std::memcpy(&m.points[v][a], p + offset[a], 8);
-      } else {
-        float f;
-        std::memcpy(&f, p + offset[a], 4);
-        m.points[v][a] = f;
-      }
-    }
+    for (const auto& [at, is_double] : floats)
+      if (!std::isfinite(value(p + at, is_double))) return give_up();
+    for (int a = 0; a < 3; ++a) m.points[v][a] = value(p + offset[a], wide[a]);
   }
   m.triangles.resize(nf);
   for (std::size_t f = 0; f < nf; ++f, p += count_size + 12) {
     std::uint32_t n = 0;
     std::memcpy(&n, p, count_size);  // little-endian: the low bytes
-    if (n != 3 || (list.count_type == PlyType::int8 && n > 127)) return m.points.clear(), m.triangles.clear(), false;
+    if (n != 3) return give_up();
     std::uint32_t idx[3];
     std::memcpy(idx, p + count_size, 12);
     for (std::uint32_t i : idx)
-      if (i >= nv) return m.points.clear(), m.triangles.clear(), false;  // negative int32 too
+      if (i >= nv) return give_up();  // negative int32 too
     m.triangles[f] = {idx[0], idx[1], idx[2]};
   }
   builder.count_polygons(nf);

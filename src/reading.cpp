@@ -3,9 +3,7 @@
 #include <cctype>
 #include <cstdio>
 #include <fast_float/fast_float.h>
-#include <exception>
 #include <memory>
-#include <thread>
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -13,6 +11,7 @@
 #include <unistd.h>
 
 #include "reading_detail.hpp"
+#include "tpdm/parallel.hpp"
 
 namespace tpdm {
 namespace detail {
@@ -138,22 +137,8 @@ class MappedFile {
 
 MeshPair read_mesh_pair(const std::string& first, const std::string& second) {
   MeshPair pair;
-  std::exception_ptr failure;
-  std::thread other([&] {
-    try {
-      pair.second = read_mesh(second, &pair.second_report);
-    } catch (...) {
-      failure = std::current_exception();
-    }
-  });
-  try {
-    pair.first = read_mesh(first, &pair.first_report);
-  } catch (...) {
-    other.join();
-    throw;
-  }
-  other.join();
-  if (failure) std::rethrow_exception(failure);
+  run_both([&] { pair.first = read_mesh(first, &pair.first_report); },
+           [&] { pair.second = read_mesh(second, &pair.second_report); });
   return pair;
 }
 

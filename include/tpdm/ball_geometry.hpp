@@ -31,6 +31,17 @@ inline double exit_parameter(double b, double a, double c) {
   return lo < 1 ? lo : 1.0;
 }
 
+// The terms of exit_parameter for the segment from p (inside) to q.
+struct ExitTerms {
+  Vec3 d;          // q - p
+  double b, a, c;  // m.d, |d|^2, |m|^2 - r^2 with m = p - centre
+};
+inline ExitTerms exit_terms(const Vec3& p, const Vec3& q, const Vec3& center, double r2) {
+  const Vec3 d = q - p, m = p - center;
+  return {d, m.dot(d), d.squaredNorm(), m.squaredNorm() - r2};
+}
+inline double exit_parameter(const ExitTerms& e) { return exit_parameter(e.b, e.a, e.c); }
+
 // The lone vertex of a triangle with one or two vertices inside, from the
 // mask of its vertices inside (bit k for vertex k): the one inside when one
 // is (one_inside), the one outside when two are.

@@ -27,8 +27,8 @@ struct ReadReport {
 Mesh read_mesh(const std::string& path, ReadReport* report = nullptr);
 
 // Two files read at once, one thread each (a comparison's reference and
-// distorted mesh). Errors come as if they were read in turn: the first
-// file's, when both fail.
+// distorted mesh; in turn with one thread, run_both). Errors come as if they
+// were read in turn: the first file's, when both fail.
 struct MeshPair {
   Mesh first, second;
   ReadReport first_report, second_report;

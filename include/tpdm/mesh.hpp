@@ -9,6 +9,8 @@
 
 namespace tpdm {
 
+struct Adjacency;  // adjacency.hpp
+
 using Vec3 = Eigen::Vector3d;
 using Index = std::uint32_t;
 using Triangle = std::array<Index, 3>;
@@ -63,8 +65,11 @@ inline Vec3 area_vector(const Mesh& mesh, const Triangle& t) {
 // Area of each triangle (half the norm of its area vector).
 std::vector<double> triangle_areas(const Mesh& mesh);
 
-// Area-weighted vertex normals (unit; zero for unreferenced vertices).
+// Area-weighted vertex normals (unit; zero for unreferenced vertices). With
+// the connectivity: per vertex in parallel, the same bits (each vertex adds
+// its triangles in triangle order either way).
 std::vector<Vec3> vertex_normals(const Mesh& mesh);
+std::vector<Vec3> vertex_normals(const Mesh& mesh, const Adjacency& adjacency);
 
 // s_i of eq. 6: one third of the total area of the triangles around vertex i.
 std::vector<double> vertex_areas(const Mesh& mesh);
