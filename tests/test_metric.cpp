@@ -288,3 +288,25 @@ TEST(Metric, SharedConnectivityGivesTheBitsOfItsOwn) {
   EXPECT_EQ(compare(prepared, dist).ltpdm, shared.ltpdm);
   EXPECT_EQ(compare(prepared, dist_extra).ltpdm, shared.ltpdm);
 }
+
+TEST(Parallel, RunBothRunsBothAndRethrowsTheFirstFailure) {
+  for (int threads : {1, 2}) {
+    set_thread_count(threads);
+    int a = 0, b = 0;
+    run_both([&] { a = 1; }, [&] { b = 2; });
+    EXPECT_EQ(a + b, 3);
+    auto fail = [](const char* what) { return [what] { throw Error(ErrorCode::bad_input, what); }; };
+    auto message = [](const std::function<void()>& x, const std::function<void()>& y) {
+      try {
+        run_both(x, y);
+      } catch (const Error& e) {
+        return std::string(e.what());
+      }
+      return std::string("no error");
+    };
+    EXPECT_EQ(message(fail("first"), fail("second")), "first") << threads;
+    EXPECT_EQ(message([] {}, fail("second")), "second") << threads;
+    EXPECT_EQ(message(fail("first"), [] {}), "first") << threads;
+  }
+  set_thread_count(0);
+}
