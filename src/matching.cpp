@@ -137,18 +137,20 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                          3 * sizeof(float), mesh.points.size()));
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                            3 * sizeof(unsigned), mesh.triangles.size()));
+  // The triangles are the mesh's own (three 32-bit indices each), shared, not copied.
+  static_assert(sizeof(Triangle) == 3 * sizeof(unsigned) && sizeof(Index) == sizeof(unsigned));
+  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.triangles.data(), 0,
+                             sizeof(Triangle), mesh.triangles.size());
   check_device(impl_->device, "allocating buffers");
   double scale = 0;
-  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+  const std::ptrdiff_t nv = static_cast<std::ptrdiff_t>(mesh.points.size());
+#pragma omp parallel for schedule(static) reduction(max : scale)
+  for (std::ptrdiff_t v = 0; v < nv; ++v) {
     for (int k = 0; k < 3; ++k) {
-      vb[3 * v + k] = static_cast<float>(mesh.points[v][k]);
-      scale = std::max(scale, std::abs(mesh.points[v][k]));
+      vb[3 * v + k] = static_cast<float>(mesh.points[static_cast<std::size_t>(v)][k]);
+      scale = std::max(scale, std::abs(mesh.points[static_cast<std::size_t>(v)][k]));
     }
   }
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
-    for (int k = 0; k < 3; ++k) ib[3 * f + k] = mesh.triangles[f][k];
   impl_->scale = scale;
   rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_LOW);
   rtcCommitGeometry(geom);

@@ -2,10 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <random>
+#include <vector>
 
 #include "surfaces.hpp"
 #include "test_helpers.hpp"
 #include "tpdm/adjacency.hpp"
+#include "tpdm/parallel.hpp"
 
 using namespace tpdm;
 
@@ -86,4 +90,96 @@ TEST(Adjacency, SameConnectivityMeansTheSameTrianglesAndVertexCount) {
   Mesh fewer = a;
   fewer.triangles.pop_back();
   EXPECT_FALSE(same_connectivity(a, fewer));
+}
+
+namespace {
+
+// The connectivity written out from its definition (adjacency.hpp), one
+// container at a time.
+struct Direct {
+  std::vector<std::array<Index, 2>> edge_vertices, edge_faces;
+  std::vector<EdgeKind> edge_kind;
+  std::vector<std::vector<std::pair<Index, Index>>> ring;  // (neighbour, edge), in edge order
+  std::vector<std::vector<Index>> faces;                   // in triangle order, once per corner
+};
+
+Direct direct_connectivity(const Mesh& m) {
+  Direct d;
+  std::map<std::array<Index, 2>, std::vector<std::pair<Index, bool>>> uses;  // (face, runs smaller -> larger)
+  d.faces.resize(m.points.size());
+  for (Index f = 0; f < m.triangles.size(); ++f) {
+    const Triangle& t = m.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      d.faces[t[k]].push_back(f);
+      const Index a = t[k], b = t[(k + 1) % 3];
+      uses[{std::min(a, b), std::max(a, b)}].push_back({f, a < b});
+    }
+  }
+  d.ring.resize(m.points.size());
+  for (auto& [edge, u] : uses) {
+    std::sort(u.begin(), u.end());
+    const Index e = static_cast<Index>(d.edge_vertices.size());
+    d.edge_vertices.push_back(edge);
+    std::array<Index, 2> faces{kNoFace, kNoFace};
+    EdgeKind kind = EdgeKind::border;
+    if (u.size() == 1) faces[u[0].second ? 0 : 1] = u[0].first;
+    else if (u.size() == 2 && u[0].second != u[1].second) {
+      kind = EdgeKind::interior;
+      faces = u[0].second ? std::array<Index, 2>{u[0].first, u[1].first} : std::array<Index, 2>{u[1].first, u[0].first};
+    } else if (u.size() == 2) {
+      kind = EdgeKind::inconsistent;
+      faces = {u[0].first, u[1].first};
+    } else {
+      kind = EdgeKind::non_manifold;
+      faces = {u[0].first, kNoFace};
+    }
+    d.edge_faces.push_back(faces);
+    d.edge_kind.push_back(kind);
+    d.ring[edge[0]].push_back({edge[1], e});
+    d.ring[edge[1]].push_back({edge[0], e});
+  }
+  return d;
+}
+
+void expect_connectivity(const Adjacency& adj, const Direct& d, const std::string& what) {
+  ASSERT_EQ(adj.edge_count(), d.edge_vertices.size()) << what;
+  for (std::size_t e = 0; e < adj.edge_count(); ++e) {
+    EXPECT_EQ(adj.edge_vertices[e], d.edge_vertices[e]) << what << " edge " << e;
+    EXPECT_EQ(adj.edge_faces[e], d.edge_faces[e]) << what << " edge " << e;
+    EXPECT_EQ(adj.edge_kind[e], d.edge_kind[e]) << what << " edge " << e;
+  }
+  for (Index v = 0; v < d.ring.size(); ++v) {
+    std::vector<std::pair<Index, Index>> ring;
+    for (std::size_t k = 0; k < adj.neighbours(v).size(); ++k) ring.push_back({adj.neighbours(v)[k], adj.neighbour_edges(v)[k]});
+    EXPECT_EQ(ring, d.ring[v]) << what << " vertex " << v;
+    const auto faces = adj.faces(v);
+    EXPECT_EQ(std::vector<Index>(faces.begin(), faces.end()), d.faces[v]) << what << " vertex " << v;
+  }
+}
+
+}  // namespace
+
+// Random triangle soups (repeated corners, edges of one to many triangles,
+// both orientations, unreferenced vertices), built by 1, 2 and 3 threads.
+TEST(Adjacency, IsItsDefinitionWhateverTheThreadCount) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 30; ++trial) {
+    Mesh m;
+    const Index nv = 4 + rng() % 40;
+    m.points.assign(nv, Vec3::Zero());
+    const int nf = 1 + static_cast<int>(rng() % 120);
+    for (int f = 0; f < nf; ++f) {
+      Triangle t{static_cast<Index>(rng() % nv), static_cast<Index>(rng() % nv), static_cast<Index>(rng() % nv)};
+      if (trial % 2 == 0) t[1] = t[0] == t[2] ? t[1] : (t[0] + 1) % nv;  // more shared edges
+      m.triangles.push_back(t);
+    }
+    const Direct d = direct_connectivity(m);
+    for (int threads : {1, 2, 3}) {
+      set_thread_count(threads);
+      expect_connectivity(build_adjacency(m), d, "trial " + std::to_string(trial) + ", " + std::to_string(threads) + " threads");
+    }
+  }
+  set_thread_count(0);
+  const Mesh torus = tpdm::test::torus(3.0, 1.0, 40, 16);
+  expect_connectivity(build_adjacency(torus), direct_connectivity(torus), "torus");
 }

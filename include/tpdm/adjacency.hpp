@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "tpdm/first_touch.hpp"
 #include "tpdm/mesh.hpp"
 
 namespace tpdm {
@@ -23,16 +24,16 @@ struct Adjacency {
   // border edges, edge_faces[e][0] is the triangle that runs from the smaller
   // to the larger vertex and edge_faces[e][1] the one that runs back (kNoFace
   // where there is none); for the other kinds, two of their triangles.
-  std::vector<std::array<Index, 2>> edge_vertices;
-  std::vector<std::array<Index, 2>> edge_faces;
-  std::vector<EdgeKind> edge_kind;
+  FirstTouchVector<std::array<Index, 2>> edge_vertices;
+  FirstTouchVector<std::array<Index, 2>> edge_faces;
+  FirstTouchVector<EdgeKind> edge_kind;
 
   // Vertex v's neighbours are ring_vertex[ring_offset[v] .. ring_offset[v+1]),
   // joined by the edges ring_edge[...] (same positions).
-  std::vector<Index> ring_offset, ring_vertex, ring_edge;
+  FirstTouchVector<Index> ring_offset, ring_vertex, ring_edge;
 
   // Triangles around vertex v: face_offset[v] .. face_offset[v+1] in face_index.
-  std::vector<Index> face_offset, face_index;
+  FirstTouchVector<Index> face_offset, face_index;
 
   std::size_t edge_count() const { return edge_vertices.size(); }
   std::span<const Index> neighbours(Index v) const {
@@ -46,7 +47,9 @@ struct Adjacency {
   }
 };
 
-// Linear in the mesh size (counting sort by smaller endpoint).
+// Linear in the mesh size and parallel: each thread fills the entries of its
+// own vertex range (the same arrays, in the same order, for any thread
+// count); a vertex's edges come from the half-edges of its own triangles.
 Adjacency build_adjacency(const Mesh& mesh);
 
 // Whether a and b have the same vertex count and the same triangles, in the
