@@ -61,7 +61,9 @@ target_link_libraries(tpdm
 target_include_directories(tpdm PRIVATE ${EMBREE_INCLUDE_DIRS})
 # errno is never read: sqrt compiles to one instruction; floating-point traps are
 # never enabled: selections without branches vectorise. Neither changes a value.
-target_compile_options(tpdm PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno -fno-trapping-math)
+# No fused multiply-adds, even in the AVX-512 clones (whose ISA has them): every
+# clone of a kernel gives the bits of the scalar code.
+target_compile_options(tpdm PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno -fno-trapping-math -ffp-contract=off)
 
 add_executable(tpdm_cli apps/tpdm.cpp apps/commands.cpp)
 set_target_properties(tpdm_cli PROPERTIES OUTPUT_NAME tpdm)

@@ -55,7 +55,7 @@ inline LoneVertex lone_vertex(int mask) {
 }
 
 // The same for n segments at once (the ~70 edges that leave a ball): the
-// same bits, in a loop without branches (vectorised, AVX2 where there is).
+// same bits, in a loop without branches (vectorised, AVX-512 or AVX2 where there is).
 void exit_parameters(std::size_t n, const double* b, const double* a, const double* c, double* t);
 
 // Area inside the ball of a triangle that the sphere cuts, seen from its lone
@@ -75,7 +75,7 @@ double cut_triangle_ball_area(const Vec3& pk, const Vec3& pi, const Vec3& pj, bo
 
 // Many cut triangles at once (the ~70 of a ball), one lane per input: the
 // same numbers as cut_triangle_ball_area, computed for all of them in loops
-// without branches (vectorised, with AVX2 where the processor has it).
+// without branches (vectorised, with AVX-512 or AVX2 where the processor has it).
 class CutTriangleBatch {
  public:
   void reserve(std::size_t n);  // room for n triangles (what the lanes held is not kept when they grow)
