@@ -278,72 +278,96 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
 
 namespace {
 
-// One Jacobi rotation: zeroes o = B(p, q) (opr = B(p, r), oqr = B(q, r)),
-// turning the eigenvector estimates vp, vq with it. Rutishauser's form
-// (|t| <= 1). Where theta^2 + 1 rounds to theta^2, t = o / h directly; where
-// 1 + t^2 rounds to 1, c = 1: no square roots in the last sweeps.
-inline void jacobi_rotate(double& dp, double& dq, double& o, double& opr, double& oqr, double* vp, double* vq) {
-  if (o == 0) return;
-  const double h = dq - dp;
-  double t;
-  if (std::abs(o) < 1e-20 * std::abs(h)) {
-    t = o / h;
-  } else {
-    const double theta = 0.5 * h / o;
-    t = 1 / (std::abs(theta) + std::sqrt(theta * theta + 1));
-    if (theta < 0) t = -t;
-  }
-  double c = 1, s = t;
-  if (!(std::abs(t) < 1e-8)) {
-    c = 1 / std::sqrt(t * t + 1);
-    s = t * c;
-  }
-  dp -= t * o;
-  dq += t * o;
-  o = 0;
-  const double a = opr, b = oqr;
-  opr = c * a - s * b;
-  oqr = s * a + c * b;
-  for (int i = 0; i < 3; ++i) {
-    const double x = vp[i], y = vq[i];
-    vp[i] = c * x - s * y;
-    vq[i] = s * x + c * y;
+// Tensors eigen-decomposed together: the Jacobi rotations of one tensor
+// form a chain of square roots and divisions; kLanes independent chains
+// overlap (and vectorise).
+constexpr int kLanes = 16;
+
+// B = VᵀTV in a frame V of the vertex normal, then V's columns, in lanes.
+struct JacobiLanes {
+  double d0[kLanes], d1[kLanes], d2[kLanes], o01[kLanes], o02[kLanes], o12[kLanes];
+  double v[3][3][kLanes];  // v[column][row]
+  bool active[kLanes];     // not converged yet
+};
+
+// One Jacobi rotation in every lane still active: zeroes o = B(p, q) (opr =
+// B(p, r), oqr = B(q, r)), turning the eigenvector estimates vp, vq with it.
+// Rutishauser's form (|t| <= 1). Where theta^2 + 1 rounds to theta^2,
+// t = o / h directly; where 1 + t^2 rounds to 1, c = 1 (no square roots in
+// the last sweeps). Selections, not branches: each lane gets the numbers of
+// the same rotation done alone.
+inline void jacobi_rotate(int n, const bool* active, double* dp, double* dq, double* o, double* opr, double* oqr,
+                          double (*vp)[kLanes], double (*vq)[kLanes]) {
+  for (int l = 0; l < n; ++l) {
+    const double ol = o[l];
+    const bool on = active[l] & (ol != 0);
+    const double h = dq[l] - dp[l];
+    const double theta = 0.5 * h / ol;
+    const double tr = 1 / (std::abs(theta) + std::sqrt(theta * theta + 1));
+    const double t = std::abs(ol) < 1e-20 * std::abs(h) ? ol / h : theta < 0 ? -tr : tr;
+    const bool small = std::abs(t) < 1e-8;
+    const double cr = 1 / std::sqrt(t * t + 1);
+    const double c = small ? 1.0 : cr;
+    const double s = small ? t : t * cr;
+    dp[l] = on ? dp[l] - t * ol : dp[l];
+    dq[l] = on ? dq[l] + t * ol : dq[l];
+    o[l] = on ? 0.0 : ol;
+    const double a = opr[l], b = oqr[l];
+    opr[l] = on ? c * a - s * b : a;
+    oqr[l] = on ? s * a + c * b : b;
+    for (int i = 0; i < 3; ++i) {
+      const double x = vp[i][l], y = vq[i][l];
+      vp[i][l] = on ? c * x - s * y : x;
+      vq[i][l] = on ? s * x + c * y : y;
+    }
   }
 }
 
-// Eigenvalues (lambda) and unit eigenvectors (columns of V) of the symmetric
-// T: cyclic Jacobi started in a frame (t1, t2, n) of the vertex normal, where
-// T is nearly diagonal already (2-3 sweeps). Backward stable; where two
+// Cyclic Jacobi sweeps until every lane's off-diagonal part vanishes to
+// rounding (2-3 sweeps from the normal's frame).
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void jacobi_sweeps(int n, JacobiLanes& J) {
+  for (int sweep = 0; sweep < 16; ++sweep) {
+    bool any = false;
+    for (int l = 0; l < n; ++l) {
+      const double off = J.o01[l] * J.o01[l] + J.o02[l] * J.o02[l] + J.o12[l] * J.o12[l];
+      J.active[l] &= off > 1e-36 * (J.d0[l] * J.d0[l] + J.d1[l] * J.d1[l] + J.d2[l] * J.d2[l]);
+      any |= J.active[l];
+    }
+    if (!any) break;
+    jacobi_rotate(n, J.active, J.d0, J.d1, J.o01, J.o02, J.o12, J.v[0], J.v[1]);
+    jacobi_rotate(n, J.active, J.d0, J.d2, J.o02, J.o01, J.o12, J.v[0], J.v[2]);
+    jacobi_rotate(n, J.active, J.d1, J.d2, J.o12, J.o01, J.o02, J.v[1], J.v[2]);
+  }
+}
+
+// Lane l of J from T: the frame (t1, t2, n) of the vertex normal (Duff et
+// al. 2017), where T is nearly diagonal already. Backward stable; where two
 // eigenvalues coincide (a cylinder's normal and axis), the frame's axes stay.
-void symmetric_eigen(const Mat3& T, const Vec3& normal, Vec3& lambda, Mat3& V) {
+void load_lane(JacobiLanes& J, int l, const Mat3& T, const Vec3& normal) {
   const double len = normal.norm();
   const Vec3 n = len > 0 && std::isfinite(len) ? Vec3(normal / len) : Vec3::UnitZ();
-  // Orthonormal frame of n (Duff et al. 2017).
   const double sign = std::copysign(1.0, n[2]);
   const double a = -1.0 / (sign + n[2]);
   const double b = n[0] * n[1] * a;
+  Mat3 V;
   V.col(0) = Vec3(1.0 + sign * n[0] * n[0] * a, sign * b, -sign * n[0]);
   V.col(1) = Vec3(b, sign + n[1] * n[1] * a, -n[1]);
   V.col(2) = n;
   const Mat3 B = V.transpose() * T * V;
-  double d0 = B(0, 0), d1 = B(1, 1), d2 = B(2, 2), o01 = B(0, 1), o02 = B(0, 2), o12 = B(1, 2);
-  double *c0 = V.col(0).data(), *c1 = V.col(1).data(), *c2 = V.col(2).data();
-  for (int sweep = 0; sweep < 16; ++sweep) {
-    const double off = o01 * o01 + o02 * o02 + o12 * o12;
-    if (!(off > 1e-36 * (d0 * d0 + d1 * d1 + d2 * d2))) break;
-    jacobi_rotate(d0, d1, o01, o02, o12, c0, c1);
-    jacobi_rotate(d0, d2, o02, o01, o12, c0, c2);
-    jacobi_rotate(d1, d2, o12, o01, o02, c1, c2);
-  }
-  lambda = Vec3(d0, d1, d2);
+  J.d0[l] = B(0, 0), J.d1[l] = B(1, 1), J.d2[l] = B(2, 2);
+  J.o01[l] = B(0, 1), J.o02[l] = B(0, 2), J.o12[l] = B(1, 2);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) J.v[c][r][l] = V(r, c);
+  J.active[l] = true;
 }
 
-}  // namespace
-
-Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
-  Vec3 lambda;
+// Principal curvatures from lane l's eigenvalues and eigenvectors.
+Principal principal_from_lane(const JacobiLanes& J, int l, const Vec3& normal) {
+  const Vec3 lambda(J.d0[l], J.d1[l], J.d2[l]);
   Mat3 vec;
-  symmetric_eigen(tensor, normal, lambda, vec);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) vec(r, c) = J.v[c][r][l];
   int in = 0;
   double best = -1;
   for (int k = 0; k < 3; ++k) {
@@ -367,6 +391,24 @@ Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
   return p;
 }
 
+}  // namespace
+
+void principal_curvatures(std::size_t n, const Mat3* tensors, const Vec3* normals, Principal* out) {
+  JacobiLanes J;
+  for (std::size_t first = 0; first < n; first += kLanes) {
+    const int m = static_cast<int>(std::min<std::size_t>(kLanes, n - first));
+    for (int l = 0; l < m; ++l) load_lane(J, l, tensors[first + l], normals[first + l]);
+    jacobi_sweeps(m, J);
+    for (int l = 0; l < m; ++l) out[first + l] = principal_from_lane(J, l, normals[first + l]);
+  }
+}
+
+Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
+  Principal p;
+  principal_curvatures(1, &tensor, &normal, &p);
+  return p;
+}
+
 CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double radius,
                                  const CurvatureOptions& options) {
   const std::size_t nv = mesh.points.size();
@@ -382,17 +424,33 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
 #pragma omp parallel
   {
     BallWorkspace ws(nv);
-#pragma omp for schedule(dynamic, 512)
-    for (std::size_t v = 0; v < nv; ++v) {
-      if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;  // unreferenced
-      const BallTensor b = curvature_tensor_at(mesh, adj, data, static_cast<Index>(v), radius, ws,
-                                               options.compensate_borders);
-      const Principal p = principal_curvatures(b.tensor, field.normal[v]);
-      field.kmin[v] = p.kmin;
-      field.kmax[v] = p.kmax;
-      field.dmin[v] = p.dmin;
-      field.dmax[v] = p.dmax;
-      field.ball_size[v] = static_cast<std::uint32_t>(b.vertices);
+    // Blocks of vertices: their tensors, then their eigen-decompositions together.
+    constexpr std::size_t kBlock = 64;
+    Mat3 tensor[kBlock];
+    Vec3 normal[kBlock];
+    Index vertex[kBlock];
+    Principal principal[kBlock];
+    const std::size_t blocks = (nv + kBlock - 1) / kBlock;
+#pragma omp for schedule(dynamic, 8)
+    for (std::size_t block = 0; block < blocks; ++block) {
+      std::size_t n = 0;
+      for (std::size_t v = block * kBlock; v < std::min(nv, (block + 1) * kBlock); ++v) {
+        if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;  // unreferenced
+        const BallTensor b = curvature_tensor_at(mesh, adj, data, static_cast<Index>(v), radius, ws,
+                                                 options.compensate_borders);
+        field.ball_size[v] = static_cast<std::uint32_t>(b.vertices);
+        tensor[n] = b.tensor;
+        normal[n] = field.normal[v];
+        vertex[n++] = static_cast<Index>(v);
+      }
+      principal_curvatures(n, tensor, normal, principal);
+      for (std::size_t i = 0; i < n; ++i) {
+        const Index v = vertex[i];
+        field.kmin[v] = principal[i].kmin;
+        field.kmax[v] = principal[i].kmax;
+        field.dmin[v] = principal[i].dmin;
+        field.dmax[v] = principal[i].dmax;
+      }
     }
   }
   return field;

@@ -381,6 +381,33 @@ TEST(Curvature, PrincipalCurvaturesAreAnExactEigendecomposition) {
   }
 }
 
+TEST(Curvature, PrincipalCurvaturesTogetherAreEachAlone) {
+  // Tensors that take 0 to 3 sweeps side by side (already diagonal in the
+  // normal's frame, umbilic, generic, huge and tiny), 37 of them (lanes and
+  // a partial group): decomposed together, each gets its bits alone.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  std::vector<Mat3> tensors;
+  std::vector<Vec3> normals;
+  for (int i = 0; i < 37; ++i) {
+    const Mat3 q = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
+    const double k1 = g(rng), k2 = i % 3 == 0 ? k1 : g(rng), kn = 1e-3 * g(rng);
+    const double scale = i % 7 == 0 ? 1e150 : i % 7 == 1 ? 1e-150 : 1.0;
+    tensors.push_back(i % 5 == 0 ? Mat3(Vec3(k1, k2, kn).asDiagonal()) * scale
+                                 : Mat3(q * Vec3(k1, k2, kn).asDiagonal() * q.transpose()) * scale);
+    normals.push_back(i % 5 == 0 ? Vec3::UnitZ() : i % 11 == 0 ? Vec3::Zero() : Vec3(q.col(2) + 0.2 * Vec3(g(rng), g(rng), g(rng))));
+  }
+  std::vector<Principal> together(tensors.size());
+  principal_curvatures(tensors.size(), tensors.data(), normals.data(), together.data());
+  for (std::size_t i = 0; i < tensors.size(); ++i) {
+    const Principal alone = principal_curvatures(tensors[i], normals[i]);
+    EXPECT_EQ(together[i].kmin, alone.kmin) << i;
+    EXPECT_EQ(together[i].kmax, alone.kmax) << i;
+    EXPECT_EQ(together[i].dmin, alone.dmin) << i;
+    EXPECT_EQ(together[i].dmax, alone.dmax) << i;
+  }
+}
+
 TEST(Curvature, FieldNormalsAreTheVertexNormals) {
   // Computed per vertex in parallel, they must be vertex_normals' bits.
   for (const Mesh& m : {torus(3.0, 1.0, 60, 20), hemisphere(1.0, 12, 40)}) {

@@ -125,6 +125,9 @@ struct Principal {
   Vec3 dmin = Vec3::UnitX(), dmax = Vec3::UnitY();
 };
 Principal principal_curvatures(const Mat3& tensor, const Vec3& normal);
+// The same for n tensors at once (their Jacobi rotations interleaved and
+// vectorised): out[i] is principal_curvatures(tensors[i], normals[i]), bit for bit.
+void principal_curvatures(std::size_t n, const Mat3* tensors, const Vec3* normals, Principal* out);
 
 // Principal curvatures of every vertex (unreferenced vertices get zeros).
 struct CurvatureField {
