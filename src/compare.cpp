@@ -87,10 +87,15 @@ const Mesh& cleaned(const Mesh& in, Mesh& copy, const char* which, std::vector<s
 
 constexpr int kStages = 7;
 
-// `seconds`: the stages already timed (the reference's, the connectivity).
+// Sec. 3.1: projection of the (used) reference vertices onto the distorted surface.
+std::vector<SurfacePoint> match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
+                                         const Mesh& distorted);
+
+// `seconds`: the stages already timed (the reference's, the connectivity,
+// the matching when `matches` holds it already).
 Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
-                         Clock::time_point start);
+                         Clock::time_point start, std::vector<SurfacePoint> matches);
 
 void report(const Options& o, const char* name, int index) {
   if (o.progress) o.progress(name, index, kStages);
@@ -124,7 +129,7 @@ void PreparedReference::finish() {
 
   // Eq. 1, with the radius of the reference (Sec. 3.2).
   radius = o.radius_ratio * box_diagonal(reference, o.box);
-  report(o, "curvature of the reference", 1);
+  report(o, "curvature of the reference", 2);
   auto t = Clock::now();
   field = curvature_tensors(reference, adjacency, radius, CurvatureOptions{o.compensate_borders});
   seconds.curvature_reference = since(t);
@@ -141,7 +146,7 @@ void PreparedReference::finish() {
   mean_ball_vertices = ballsum / static_cast<double>(nused);
 
   // Sec. 3.3: masking weights on the reference.
-  report(o, "roughness", 2);
+  report(o, "roughness", 3);
   t = Clock::now();
   RoughnessOptions ro;
   ro.epsilon = epsilon;
@@ -156,7 +161,7 @@ void PreparedReference::finish() {
   // Sec. 4.1: vertices that a self-comparison already projects onto another
   // component (none when there is one component).
   if (o.fix_components && component_count(adjacency, used) > 1) {
-    report(o, "touching components", 3);
+    report(o, "touching components", 4);
     t = Clock::now();
     const SurfaceIndex self(reference);
     const std::vector<SurfacePoint> self_matches = project_points(self, reference.points, used, 0.0);
@@ -177,11 +182,11 @@ Result compare(const PreparedReference& prepared, const Mesh& distorted) {
   // Only the stages run by this call: the reference's were timed when it was prepared.
   StageSeconds seconds;
   if (same_connectivity(prepared.mesh(), dist))
-    return compare_distorted(prepared, dist, prepared.adjacency, cleaning, seconds, start);
+    return compare_distorted(prepared, dist, prepared.adjacency, cleaning, seconds, start, {});
   const auto t = Clock::now();
   const Adjacency adj = build_adjacency(dist);
   seconds.adjacency = since(t);
-  return compare_distorted(prepared, dist, adj, cleaning, seconds, start);
+  return compare_distorted(prepared, dist, adj, cleaning, seconds, start, {});
 }
 
 Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options& o) {
@@ -201,18 +206,38 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
   if (shared) ref_adj = build_adjacency(reference);
   else run_both([&] { ref_adj = build_adjacency(reference); }, [&] { dist_adj = build_adjacency(distorted); });
   const double adjacency_seconds = since(t);
+  // The matching first, while little else is held: its search index is the
+  // largest of the temporary arrays (~230 MB at 2M triangles).
+  report(o, "matching", 1);
+  const auto tm = Clock::now();
+  std::vector<SurfacePoint> matches = match_vertices(reference, referenced_vertices(reference), distorted);
+  const double matching_seconds = since(tm);
   const PreparedReference prepared(reference, std::move(ref_adj), o);
   StageSeconds seconds = prepared.seconds;
   seconds.adjacency = adjacency_seconds;
-  return compare_distorted(prepared, distorted, shared ? prepared.adjacency : dist_adj, cleaning, seconds, start);
+  seconds.matching = matching_seconds;
+  return compare_distorted(prepared, distorted, shared ? prepared.adjacency : dist_adj, cleaning, seconds, start,
+                           std::move(matches));
 }
 
 namespace {
 
 // The distorted mesh's side, with its connectivity.
+std::vector<SurfacePoint> match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
+                                         const Mesh& distorted) {
+  const SurfaceIndex index(distorted);
+  // The distorted vertex of the same index, when there is one, bounds the
+  // distance (often tightly: most distortions keep the connectivity).
+  const std::vector<std::uint8_t> dist_used = referenced_vertices(distorted);
+  std::vector<double> bound(reference.points.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t v = 0; v < std::min(reference.points.size(), distorted.points.size()); ++v)
+    if (dist_used[v]) bound[v] = (reference.points[v] - distorted.points[v]).norm();
+  return project_points(index, reference.points, used, bound);
+}
+
 Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
-                         Clock::time_point start) {
+                         Clock::time_point start, std::vector<SurfacePoint> matches) {
   const Mesh& reference = prepared.mesh();
   const Options& o = prepared.options;
   Result res;
@@ -225,28 +250,21 @@ Result compare_distorted(const PreparedReference& prepared, const Mesh& distorte
   res.epsilon = prepared.epsilon;
   res.mean_ball_vertices = prepared.mean_ball_vertices;
 
-  // Eq. 1 on the distorted mesh, with the radius of the reference (Sec. 3.2).
-  report(o, "curvature of the distorted mesh", 4);
+  // Sec. 3.1, before the curvature: the search index is then freed before
+  // the distorted field is made.
   auto t = Clock::now();
+  if (matches.empty()) {
+    report(o, "matching", 5);  // after the prepared reference: the distorted side's stage
+    matches = match_vertices(reference, prepared.used, distorted);
+    res.seconds.matching = since(t);
+  }
+
+  // Eq. 1 on the distorted mesh, with the radius of the reference (Sec. 3.2).
+  report(o, "curvature of the distorted mesh", 5);
+  t = Clock::now();
   const CurvatureField dist_field =
       curvature_tensors(distorted, dist_adj, prepared.radius, CurvatureOptions{o.compensate_borders});
   res.seconds.curvature_distorted = since(t);
-
-  // Sec. 3.1: projection of the reference vertices onto the distorted surface.
-  report(o, "matching", 5);
-  t = Clock::now();
-  std::vector<SurfacePoint> matches;
-  {
-    const SurfaceIndex index(distorted);
-    // The distorted vertex of the same index, when there is one, bounds the
-    // distance (often tightly: most distortions keep the connectivity).
-    const std::vector<std::uint8_t> dist_used = referenced_vertices(distorted);
-    std::vector<double> bound(reference.points.size(), std::numeric_limits<double>::infinity());
-    for (std::size_t v = 0; v < std::min(reference.points.size(), distorted.points.size()); ++v)
-      if (dist_used[v]) bound[v] = (reference.points[v] - distorted.points[v]).norm();
-    matches = project_points(index, reference.points, prepared.used, bound);
-  }
-  res.seconds.matching = since(t);
 
   // Eq. 2-4.
   t = Clock::now();
