@@ -81,6 +81,10 @@ struct SurfaceIndex::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   double scale = 0;  // largest |coordinate|, for the float padding
+  // The BVH's primitives: consecutive triangles that share an edge, paired
+  // (half the boxes, half the index's memory); primitive q holds triangles
+  // first[q] .. first[q + 1) - 1.
+  std::vector<Index> first;
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -92,6 +96,7 @@ namespace {
 
 struct QueryState {
   const Mesh* mesh;
+  const Index* first;
   Vec3 p;
   double pad;
   double best_d2;
@@ -100,24 +105,34 @@ struct QueryState {
 
 bool query_callback(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
-  const Index f = args->primID;
-  const Triangle& t = s->mesh->triangles[f];
-  std::array<double, 3> bary;
-  const double d2 = closest_point_on_triangle(s->p, s->mesh->points[t[0]], s->mesh->points[t[1]],
-                                              s->mesh->points[t[2]], bary);
-  if (d2 < s->best_d2 || (d2 == s->best_d2 && f < s->best.face)) {
-    s->best_d2 = d2;
-    s->best.face = f;
-    s->best.bary = bary;
-    // Shrink the search, padded for the float boxes and float query point so
-    // that no candidate at the same exact distance is culled.
-    const float r = static_cast<float>(std::sqrt(d2) * (1 + 1e-6) + s->pad);
-    if (r < args->query->radius) {
-      args->query->radius = r;
-      return true;
+  bool improved = false;
+  for (Index f = s->first[args->primID]; f < s->first[args->primID + 1]; ++f) {
+    const Triangle& t = s->mesh->triangles[f];
+    std::array<double, 3> bary;
+    const double d2 = closest_point_on_triangle(s->p, s->mesh->points[t[0]], s->mesh->points[t[1]],
+                                                s->mesh->points[t[2]], bary);
+    if (d2 < s->best_d2 || (d2 == s->best_d2 && f < s->best.face)) {
+      s->best_d2 = d2;
+      s->best.face = f;
+      s->best.bary = bary;
+      improved = true;
     }
   }
-  return false;
+  if (!improved) return false;
+  // Shrink the search, padded for the float boxes and float query point so
+  // that no candidate at the same exact distance is culled.
+  const float r = static_cast<float>(std::sqrt(s->best_d2) * (1 + 1e-6) + s->pad);
+  if (!(r < args->query->radius)) return false;
+  args->query->radius = r;
+  return true;
+}
+
+// Whether b has at most one corner that a lacks (b shares an edge with a,
+// or worse): then a's corners and that one bound both.
+bool pairs_with(const Triangle& a, const Triangle& b) {
+  int missing = 0;
+  for (Index x : b) missing += x != a[0] && x != a[1] && x != a[2];
+  return missing <= 1;
 }
 
 void check_device(RTCDevice device, const char* what) {
@@ -134,14 +149,36 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   const std::string config = "threads=" + std::to_string(std::max(1, omp_get_max_threads()));
   impl_->device = rtcNewDevice(config.c_str());
   if (!impl_->device) throw Error(ErrorCode::internal, "cannot create an Embree device");
-  RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Pairs of consecutive triangles across an edge (most meshes store a
+  // quad's two triangles together), as quads whose box bounds both; the
+  // others alone, as quads with a repeated corner. Only the boxes matter:
+  // the callback tests the triangles themselves.
+  const std::size_t nf = mesh.triangles.size();
+  impl_->first.reserve(nf / 2 + 2);
+  for (std::size_t f = 0; f < nf;) {
+    impl_->first.push_back(static_cast<Index>(f));
+    f += f + 1 < nf && pairs_with(mesh.triangles[f], mesh.triangles[f + 1]) ? 2 : 1;
+  }
+  const std::size_t nq = impl_->first.size();
+  impl_->first.push_back(static_cast<Index>(nf));
+  RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_QUAD);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                          3 * sizeof(float), mesh.points.size()));
-  // The triangles are the mesh's own (three 32-bit indices each), shared, not copied.
-  static_assert(sizeof(Triangle) == 3 * sizeof(unsigned) && sizeof(Index) == sizeof(unsigned));
-  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.triangles.data(), 0,
-                             sizeof(Triangle), mesh.triangles.size());
+  auto* qb = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
+                                                            4 * sizeof(unsigned), nq));
   check_device(impl_->device, "allocating buffers");
+  const Index* first = impl_->first.data();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < static_cast<std::ptrdiff_t>(nq); ++q) {
+    const Triangle& a = mesh.triangles[first[q]];
+    unsigned* out = qb + 4 * q;
+    out[0] = a[0], out[1] = a[1], out[2] = a[2], out[3] = a[2];
+    if (first[q + 1] - first[q] == 2) {
+      const Triangle& b = mesh.triangles[first[q] + 1];
+      for (Index x : b)
+        if (x != a[0] && x != a[1] && x != a[2]) out[3] = x;  // the corner a lacks
+    }
+  }
   double scale = 0;
   const std::ptrdiff_t nv = static_cast<std::ptrdiff_t>(mesh.points.size());
 #pragma omp parallel for schedule(static) reduction(max : scale)
@@ -171,6 +208,7 @@ SurfaceIndex::~SurfaceIndex() = default;
 SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance) const {
   QueryState s;
   s.mesh = impl_->mesh;
+  s.first = impl_->first.data();
   s.p = p;
   // float rounding of the boxes and of the query point: a few ulps of the coordinates
   s.pad = 1e-6 * (impl_->scale + p.cwiseAbs().maxCoeff()) + 1e-30;

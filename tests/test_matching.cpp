@@ -1,6 +1,7 @@
 // Closest-point projection against brute force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "surfaces.hpp"
@@ -25,30 +26,43 @@ TEST(Matching, ClosestPointOnTriangleRegions) {
   EXPECT_EQ(w, (std::array<double, 3>{0, 1, 0}));
 }
 
+// The index pairs consecutive triangles that share an edge: the torus as
+// generated (pairs), its triangles shuffled (hardly any), and each triangle
+// after a degenerate one that shares a single corner twice (never a pair).
 TEST(Matching, AgreesWithBruteForce) {
-  const Mesh m = test::torus(2.0, 0.7, 40, 20);
-  const SurfaceIndex index(m);
+  const Mesh torus = test::torus(2.0, 0.7, 40, 20);
+  Mesh shuffled = torus;
   std::mt19937 rng(7);
+  std::shuffle(shuffled.triangles.begin(), shuffled.triangles.end(), rng);
+  Mesh soup = torus;
+  soup.triangles.clear();
+  for (const Triangle& t : torus.triangles) {
+    soup.triangles.push_back({t[0], t[0], static_cast<Index>(rng() % torus.points.size())});
+    soup.triangles.push_back(t);
+  }
   std::uniform_real_distribution<double> u(-3.5, 3.5);
-  for (int q = 0; q < 2000; ++q) {
-    const Vec3 p(u(rng), u(rng), 0.4 * u(rng));
-    double best = std::numeric_limits<double>::infinity();
-    Index best_face = 0;
-    for (Index f = 0; f < m.triangles.size(); ++f) {
-      std::array<double, 3> w;
-      const auto& t = m.triangles[f];
-      const double d2 = closest_point_on_triangle(p, m.points[t[0]], m.points[t[1]], m.points[t[2]], w);
-      if (d2 < best) {
-        best = d2;
-        best_face = f;
+  for (const Mesh* m : {&torus, static_cast<const Mesh*>(&shuffled), static_cast<const Mesh*>(&soup)}) {
+    const SurfaceIndex index(*m);
+    for (int q = 0; q < 1000; ++q) {
+      const Vec3 p(u(rng), u(rng), 0.4 * u(rng));
+      double best = std::numeric_limits<double>::infinity();
+      Index best_face = 0;
+      for (Index f = 0; f < m->triangles.size(); ++f) {
+        std::array<double, 3> w;
+        const auto& t = m->triangles[f];
+        const double d2 = closest_point_on_triangle(p, m->points[t[0]], m->points[t[1]], m->points[t[2]], w);
+        if (d2 < best) {
+          best = d2;
+          best_face = f;
+        }
       }
+      const SurfacePoint sp = index.closest(p);
+      EXPECT_EQ(sp.distance, std::sqrt(best)) << "query " << q;
+      EXPECT_EQ(sp.face, best_face) << "query " << q;  // ties go to the smaller index, like the loop
+      const auto& t = m->triangles[sp.face];
+      const Vec3 x = sp.bary[0] * m->points[t[0]] + sp.bary[1] * m->points[t[1]] + sp.bary[2] * m->points[t[2]];
+      EXPECT_NEAR((x - p).norm(), sp.distance, 1e-12);
     }
-    const SurfacePoint sp = index.closest(p);
-    EXPECT_EQ(sp.distance, std::sqrt(best)) << "query " << q;
-    EXPECT_EQ(sp.face, best_face) << "query " << q;  // ties go to the smaller index, like the loop
-    const auto& t = m.triangles[sp.face];
-    const Vec3 x = sp.bary[0] * m.points[t[0]] + sp.bary[1] * m.points[t[1]] + sp.bary[2] * m.points[t[2]];
-    EXPECT_NEAR((x - p).norm(), sp.distance, 1e-12);
   }
 }
 

@@ -2,7 +2,8 @@
 // its closest point on the distorted surface; the triangle that holds the
 // projection and its barycentric coordinates give eq. 2.
 //
-// The search runs on an Embree BVH (float boxes, conservatively padded); every
+// The search runs on an Embree BVH over pairs of consecutive triangles that
+// share an edge (float boxes, conservatively padded); every
 // candidate's distance is computed in double precision, and ties go to the
 // triangle of smaller index, so the answer is exact and does not depend on
 // the BVH or the thread count.
