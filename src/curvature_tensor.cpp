@@ -417,8 +417,8 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
   CurvatureField field;
   field.kmin.assign(nv, 0.0);
   field.kmax.assign(nv, 0.0);
-  field.dmin.assign(nv, Vec3::UnitX());
-  field.dmax.assign(nv, Vec3::UnitY());
+  field.dmin.resize(nv);  // Vec3's constructor writes nothing: the loop below touches them first
+  field.dmax.resize(nv);
   field.normal = vertex_normals(mesh, adj);
   field.ball_size.assign(nv, 0);
 #pragma omp parallel
@@ -435,7 +435,11 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
     for (std::size_t block = 0; block < blocks; ++block) {
       std::size_t n = 0;
       for (std::size_t v = block * kBlock; v < std::min(nv, (block + 1) * kBlock); ++v) {
-        if (adj.face_offset[v] == adj.face_offset[v + 1]) continue;  // unreferenced
+        if (adj.face_offset[v] == adj.face_offset[v + 1]) {  // unreferenced
+          field.dmin[v] = Vec3::UnitX();
+          field.dmax[v] = Vec3::UnitY();
+          continue;
+        }
         const BallTensor b = curvature_tensor_at(mesh, adj, data, static_cast<Index>(v), radius, ws,
                                                  options.compensate_borders);
         field.ball_size[v] = static_cast<std::uint32_t>(b.vertices);

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "tpdm/adjacency.hpp"
+#include "tpdm/first_touch.hpp"
 #include "tpdm/ball_geometry.hpp"
 #include "tpdm/mesh.hpp"
 
@@ -56,8 +57,8 @@ struct VertexStar {
 struct BallData {
   // beta(e) / |e|: an edge's term of eq. 1 clipped to a fraction s of its
   // length is s beta(e) / |e| d dᵀ, d = the edge's vector (either way).
-  std::vector<double> edge_weight;
-  std::vector<VertexStar> stars;
+  FirstTouchVector<double> edge_weight;  // filled in parallel (first_touch.hpp)
+  FirstTouchVector<VertexStar> stars;
 };
 
 BallData ball_data(const Mesh& mesh, const Adjacency& adjacency);
