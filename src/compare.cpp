@@ -200,11 +200,11 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
     throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
   report(o, "connectivity", 0);
   const auto t = Clock::now();
-  // One adjacency for both when the connectivity is the same, else both built together.
+  // One adjacency for both when the connectivity is the same, else one after
+  // the other (each build uses every thread).
   const bool shared = same_connectivity(reference, distorted);
-  Adjacency ref_adj, dist_adj;
-  if (shared) ref_adj = build_adjacency(reference);
-  else run_both([&] { ref_adj = build_adjacency(reference); }, [&] { dist_adj = build_adjacency(distorted); });
+  Adjacency ref_adj = build_adjacency(reference), dist_adj;
+  if (!shared) dist_adj = build_adjacency(distorted);
   const double adjacency_seconds = since(t);
   // The matching first, while little else is held: its search index is the
   // largest of the temporary arrays (~230 MB at 2M triangles).
