@@ -13,13 +13,19 @@ namespace tpdm {
 void restart_with_huge_pages(char** argv) {
 #if defined(__linux__)
   if (std::getenv("TPDM_NO_HUGE_PAGES")) return;
+  bool changed = false;
   const char* current = std::getenv("GLIBC_TUNABLES");
-  if (current && std::strstr(current, "glibc.malloc.hugetlb")) return;
-  std::string value = current && *current ? std::string(current) + ":" : std::string();
-  value += "glibc.malloc.hugetlb=1";
-  if (::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  if (!(current && std::strstr(current, "glibc.malloc.hugetlb"))) {
+    std::string value = current && *current ? std::string(current) + ":" : std::string();
+    value += "glibc.malloc.hugetlb=1";
+    if (::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+    changed = true;
+  }
+  // Idle OpenMP threads sleep instead of spinning (read when libgomp loads).
+  if (!std::getenv("OMP_WAIT_POLICY")) changed |= ::setenv("OMP_WAIT_POLICY", "passive", 1) == 0;
+  if (!changed) return;
   ::execv("/proc/self/exe", argv);
-  // Not restarted: go on with ordinary pages, and do not try again in children.
+  // Not restarted: go on as we are, and do not try again in children.
   ::setenv("TPDM_NO_HUGE_PAGES", "1", 1);
 #else
   (void)argv;
