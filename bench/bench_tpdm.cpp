@@ -6,12 +6,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -33,6 +36,15 @@ double timed(F&& f) {
   const auto t = Clock::now();
   f();
   return since(t);
+}
+
+// The fastest of n runs: on a shared machine a run can be 10-40% slower
+// than the next for reasons of its own.
+template <class F>
+double min_timed(int n, F&& f) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) best = std::min(best, timed(f));
+  return best;
 }
 
 // Runs f in a child process; returns its JSON and its peak resident memory.
@@ -137,6 +149,7 @@ int main(int argc, char** argv) {
   std::size_t sweep_size = 1000000, retri_max = 1000000;
   std::string scaling_arg = "100k,4M";
   bool sweep = true, scaling = true, threads_check = true;
+  int repeats = 3;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -149,16 +162,18 @@ int main(int argc, char** argv) {
     else if (a == "--no-sweep") sweep = false;
     else if (a == "--no-scaling") scaling = false;
     else if (a == "--no-threads") threads_check = false;
+    else if (a == "--repeats") repeats = std::max(1, std::atoi(next().c_str()));
     else {
       std::printf("usage: tpdm_bench [--sizes 10k,100k,1M,4M] [--json OUT] [--dir TMP] [--sweep-size 1M]\n"
                   "                  [--retriangulated-max 1M] (largest size also compared re-triangulated)\n"
-                  "                  [--scaling-sizes 100k,4M] [--no-sweep] [--no-scaling] [--no-threads]\n");
+                  "                  [--scaling-sizes 100k,4M] [--no-sweep] [--no-scaling] [--no-threads]\n"
+                  "                  [--repeats 3] (curvature timings of the sweep, scaling and thread check: min of N)\n");
       return a == "--help" ? 0 : 2;
     }
   }
   std::filesystem::create_directories(dir);
   const int threads = thread_count();
-  json report = {{"threads", threads}, {"sizes", json::array()}};
+  json report = {{"threads", threads}, {"repeats", repeats}, {"sizes", json::array()}};
   std::printf("tpdm_bench: %d threads, files in %s\n\n", threads, dir.c_str());
 
   // 1. Every stage, per size, end to end from binary PLY files.
@@ -220,7 +235,7 @@ int main(int argc, char** argv) {
     for (double target : {10.0, 30.0, 90.0, 300.0}) {
       const double ratio = ratio_for(m, target);
       CurvatureField f;
-      const double s = timed([&] { f = curvature_tensors(m, adj, ratio * box_diagonal(m)); });
+      const double s = min_timed(repeats, [&] { f = curvature_tensors(m, adj, ratio * box_diagonal(m)); });
       double ball = 0;
       for (auto b : f.ball_size) ball += b;
       ball /= static_cast<double>(f.size());
@@ -245,7 +260,7 @@ int main(int argc, char** argv) {
       CurvatureField f;
       Adjacency adj;
       const double sa = timed([&] { adj = build_adjacency(ref); });
-      const double sc = timed([&] { f = curvature_tensors(ref, adj, o.radius_ratio * box_diagonal(ref)); });
+      const double sc = min_timed(repeats, [&] { f = curvature_tensors(ref, adj, o.radius_ratio * box_diagonal(ref)); });
       Result r;
       const double st = timed([&] { r = compare(ref, dist, o); });
       const double nv = static_cast<double>(ref.points.size());
@@ -265,11 +280,17 @@ int main(int argc, char** argv) {
     const Mesh dist = add_noise(ref, noise);
     const double radius = 0.005 * box_diagonal(ref);
     const Adjacency adj = build_adjacency(ref);
+    // 1 and all threads in turn, `repeats` times: the minimum of each.
+    double one = std::numeric_limits<double>::infinity(), many = one;
+    for (int k = 0; k < repeats; ++k) {
+      set_thread_count(1);
+      one = std::min(one, timed([&] { curvature_tensors(ref, adj, radius); }));
+      set_thread_count(threads);
+      many = std::min(many, timed([&] { curvature_tensors(ref, adj, radius); }));
+    }
     set_thread_count(1);
-    const double one = timed([&] { curvature_tensors(ref, adj, radius); });
     const Result r1 = compare(ref, dist);
     set_thread_count(threads);
-    const double many = timed([&] { curvature_tensors(ref, adj, radius); });
     const Result rn = compare(ref, dist);
     const bool same = r1.tpdm == rn.tpdm && r1.ltpdm == rn.ltpdm;
     std::printf("\ncurvature stage, %zu vertices: 1 thread %.3f s, %d threads %.3f s, speed-up %.2fx; "
@@ -277,7 +298,7 @@ int main(int argc, char** argv) {
                 ref.points.size(), one, threads, many, one / many, same ? "bitwise identical" : "DIFFERS",
                 rn.tpdm);
     report["threads_check"] = {{"vertices", ref.points.size()}, {"one_thread", one}, {"threads", threads},
-                               {"many_threads", many}, {"identical", same}};
+                               {"many_threads", many}, {"identical", same}, {"repeats", repeats}};
   }
 
   if (!json_path.empty()) {
