@@ -12,7 +12,6 @@
 #include "tpdm/curvature_tensor.hpp"
 #include "tpdm/error.hpp"
 #include "tpdm/matching.hpp"
-#include "tpdm/parallel.hpp"
 #include "tpdm/pooling.hpp"
 #include "tpdm/psychometric.hpp"
 #include "tpdm/roughness.hpp"
@@ -222,7 +221,6 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
 
 namespace {
 
-// The distorted mesh's side, with its connectivity.
 std::vector<SurfacePoint> match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
                                          const Mesh& distorted) {
   const SurfaceIndex index(distorted);
@@ -235,6 +233,7 @@ std::vector<SurfacePoint> match_vertices(const Mesh& reference, std::span<const 
   return project_points(index, reference.points, used, bound);
 }
 
+// The distorted mesh's side, with its connectivity; `matches` empty: not made yet.
 Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
                          Clock::time_point start, std::vector<SurfacePoint> matches) {
