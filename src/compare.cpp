@@ -169,7 +169,7 @@ void PreparedReference::finish() {
     misprojected = misprojected_vertices(self_ltpdm);
     seconds.components = since(t);
   }
-  vertex_area = vertex_areas(reference);
+  vertex_area = vertex_areas(reference, adjacency);
 }
 
 Result compare(const PreparedReference& prepared, const Mesh& distorted) {

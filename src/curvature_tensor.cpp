@@ -61,7 +61,6 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
   for (std::size_t v = 0; v < nv; ++v) {
     VertexStar& st = d.stars[v];
     for (double& x : st.tensor) x = 0;
-    st.area = 0;
     st.on_border = false;
     st.regular = true;
     const auto ring = adj.neighbours(static_cast<Index>(v));
@@ -79,7 +78,7 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
       st.tensor[4] += s * u[0] * u[2];
       st.tensor[5] += s * u[1] * u[2];
     }
-    for (Index f : adj.faces(static_cast<Index>(v))) st.area += 0.5 * area_vector(mesh, mesh.triangles[f]).norm() / 3.0;
+    st.area = vertex_area(mesh, adj, static_cast<Index>(v));
   }
   return d;
 }

@@ -82,8 +82,7 @@ struct SurfaceIndex::Impl {
   RTCScene scene = nullptr;
   double scale = 0;  // largest |coordinate|, for the float padding
   // The BVH's primitives: consecutive triangles that share an edge, paired
-  // (half the boxes, half the index's memory); primitive q holds triangles
-  // first[q] .. first[q + 1) - 1.
+  // (half the boxes); primitive q holds triangles first[q] .. first[q + 1) - 1.
   std::vector<Index> first;
 
   ~Impl() {
@@ -127,12 +126,18 @@ bool query_callback(RTCPointQueryFunctionArguments* args) {
   return true;
 }
 
-// Whether b has at most one corner that a lacks (b shares an edge with a,
-// or worse): then a's corners and that one bound both.
-bool pairs_with(const Triangle& a, const Triangle& b) {
+// The corners of b that a lacks: how many, and one of them (a[2] when none).
+// With at most one (b shares an edge with a, or worse), a's corners and
+// that one bound both triangles.
+int corners_lacking(const Triangle& a, const Triangle& b, Index& corner) {
   int missing = 0;
-  for (Index x : b) missing += x != a[0] && x != a[1] && x != a[2];
-  return missing <= 1;
+  corner = a[2];
+  for (Index x : b)
+    if (x != a[0] && x != a[1] && x != a[2]) {
+      corner = x;
+      ++missing;
+    }
+  return missing;
 }
 
 void check_device(RTCDevice device, const char* what) {
@@ -157,7 +162,8 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   impl_->first.reserve(nf / 2 + 2);
   for (std::size_t f = 0; f < nf;) {
     impl_->first.push_back(static_cast<Index>(f));
-    f += f + 1 < nf && pairs_with(mesh.triangles[f], mesh.triangles[f + 1]) ? 2 : 1;
+    Index corner;
+    f += f + 1 < nf && corners_lacking(mesh.triangles[f], mesh.triangles[f + 1], corner) <= 1 ? 2 : 1;
   }
   const std::size_t nq = impl_->first.size();
   impl_->first.push_back(static_cast<Index>(nf));
@@ -173,11 +179,7 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
     const Triangle& a = mesh.triangles[first[q]];
     unsigned* out = qb + 4 * q;
     out[0] = a[0], out[1] = a[1], out[2] = a[2], out[3] = a[2];
-    if (first[q + 1] - first[q] == 2) {
-      const Triangle& b = mesh.triangles[first[q] + 1];
-      for (Index x : b)
-        if (x != a[0] && x != a[1] && x != a[2]) out[3] = x;  // the corner a lacks
-    }
+    if (first[q + 1] - first[q] == 2) corners_lacking(a, mesh.triangles[first[q] + 1], out[3]);
   }
   double scale = 0;
   const std::ptrdiff_t nv = static_cast<std::ptrdiff_t>(mesh.points.size());

@@ -126,6 +126,20 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh, const Adjacency& adj) {
   return normal;
 }
 
+double vertex_area(const Mesh& mesh, const Adjacency& adj, Index v) {
+  double s = 0;
+  for (Index f : adj.faces(v)) s += 0.5 * area_vector(mesh, mesh.triangles[f]).norm() / 3.0;
+  return s;
+}
+
+std::vector<double> vertex_areas(const Mesh& mesh, const Adjacency& adj) {
+  const std::size_t nv = mesh.points.size();
+  std::vector<double> s(nv);
+#pragma omp parallel for schedule(static, 4096)
+  for (std::size_t v = 0; v < nv; ++v) s[v] = vertex_area(mesh, adj, static_cast<Index>(v));
+  return s;
+}
+
 std::vector<double> vertex_areas(const Mesh& mesh) {
   const auto area = triangle_areas(mesh);
   std::vector<double> s(mesh.points.size(), 0.0);

@@ -72,6 +72,10 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh);
 std::vector<Vec3> vertex_normals(const Mesh& mesh, const Adjacency& adjacency);
 
 // s_i of eq. 6: one third of the total area of the triangles around vertex i.
+// With the connectivity: per vertex in parallel, the same bits (vertex_area
+// adds a vertex's triangles in triangle order, as the scatter does).
 std::vector<double> vertex_areas(const Mesh& mesh);
+std::vector<double> vertex_areas(const Mesh& mesh, const Adjacency& adjacency);
+double vertex_area(const Mesh& mesh, const Adjacency& adjacency, Index v);
 
 }  // namespace tpdm
