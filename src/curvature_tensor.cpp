@@ -7,41 +7,104 @@
 #include <limits>
 #include <new>
 
+#include "tpdm/angle.hpp"
 #include "tpdm/error.hpp"
 
 namespace tpdm {
 
-double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2) {
-  const Vec3 e = b - a;
-  const Vec3 n1 = e.cross(c1 - a);         // normal of (a, b, c1)
-  const Vec3 n2 = (a - b).cross(c2 - b);   // normal of (b, a, c2)
-  return std::atan2(e.dot(n1.cross(n2)) / e.norm(), n1.dot(n2));
-}
-
 namespace {
 
-// beta(e) of an interior edge, 0 for the others.
-double edge_dihedral_angle(const Mesh& mesh, const Adjacency& adj, std::size_t e) {
-  if (adj.edge_kind[e] != EdgeKind::interior) return 0;
-  const auto [ia, ib] = adj.edge_vertices[e];
-  // edge_faces[e][0] runs a->b, edge_faces[e][1] runs b->a.
-  auto opposite = [&](Index f) {
-    const Triangle& t = mesh.triangles[f];
-    for (Index v : t)
-      if (v != ia && v != ib) return v;
-    return t[0];
-  };
-  return dihedral_angle(mesh.points[ia], mesh.points[ib], mesh.points[opposite(adj.edge_faces[e][0])],
-                        mesh.points[opposite(adj.edge_faces[e][1])]);
+// Edges whose dihedral angles are computed together: their corners are
+// gathered coordinate by coordinate, then one loop without branches does the
+// angles (the atan2 included: angle.hpp).
+constexpr std::size_t kEdgeBlock = 128;
+struct EdgeCorners {
+  double p[4][3][kEdgeBlock];  // a, b, c1, c2 of dihedral_angle, per coordinate
+  void set(std::size_t m, const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2) {
+    const Vec3* q[4] = {&a, &b, &c1, &c2};
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 3; ++i) p[k][i][m] = (*q[k])[i];
+  }
+};
+
+// beta[m] = the dihedral angle at edge m, length[m] = |b - a|. Clones for
+// AVX-512, AVX2 and the baseline, the same bits in each (no FMA).
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void dihedral_kernel(std::size_t n, const EdgeCorners& E, double* __restrict beta, double* __restrict length) {
+  const auto& [A, B, C1, C2] = E.p;
+  for (std::size_t m = 0; m < n; ++m) {
+    const double ex = B[0][m] - A[0][m], ey = B[1][m] - A[1][m], ez = B[2][m] - A[2][m];
+    // n1 = e x (c1 - a), normal of (a, b, c1); n2 = (a - b) x (c2 - b), normal of (b, a, c2).
+    const double ux = C1[0][m] - A[0][m], uy = C1[1][m] - A[1][m], uz = C1[2][m] - A[2][m];
+    const double wx = C2[0][m] - B[0][m], wy = C2[1][m] - B[1][m], wz = C2[2][m] - B[2][m];
+    const double n1x = ey * uz - ez * uy, n1y = ez * ux - ex * uz, n1z = ex * uy - ey * ux;
+    const double n2x = ez * wy - ey * wz, n2y = ex * wz - ez * wx, n2z = ey * wx - ex * wy;
+    const double cx = n1y * n2z - n1z * n2y, cy = n1z * n2x - n1x * n2z, cz = n1x * n2y - n1y * n2x;
+    const double len = std::sqrt(ex * ex + ey * ey + ez * ez);
+    // sin and cos of beta, both scaled by |n1| |n2|.
+    beta[m] = polynomial_atan2((ex * cx + ey * cy + ez * cz) / len, n1x * n2x + n1y * n2y + n1z * n2z);
+    length[m] = len;
+  }
+}
+
+// beta(e) and |e| of edges first .. first + n (n <= kEdgeBlock): 0 for an
+// edge that is not interior.
+void edge_block(const Mesh& mesh, const Adjacency& adj, std::size_t first, std::size_t n, EdgeCorners& E,
+                double* beta, double* length) {
+  const Vec3* points = mesh.points.data();
+  for (std::size_t m = 0; m < n; ++m) {
+    const std::size_t e = first + m;
+    const auto [ia, ib] = adj.edge_vertices[e];
+    Index c1 = ia, c2 = ia;  // no angle: beta is set to 0 below
+    if (adj.edge_kind[e] == EdgeKind::interior) {
+      // edge_faces[e][0] runs a->b, edge_faces[e][1] runs b->a.
+      auto opposite = [&](Index f) {
+        const Triangle& t = mesh.triangles[f];
+        for (Index v : t)
+          if (v != ia && v != ib) return v;
+        return t[0];
+      };
+      c1 = opposite(adj.edge_faces[e][0]);
+      c2 = opposite(adj.edge_faces[e][1]);
+    }
+    E.set(m, points[ia], points[ib], points[c1], points[c2]);
+  }
+  dihedral_kernel(n, E, beta, length);
+  for (std::size_t m = 0; m < n; ++m)
+    if (adj.edge_kind[first + m] != EdgeKind::interior) beta[m] = 0;
+}
+
+// f(e, beta, length) for every edge, in parallel blocks.
+template <class F>
+void for_each_edge_angle(const Mesh& mesh, const Adjacency& adj, F&& f) {
+  const std::size_t ne = adj.edge_count();
+  const std::size_t blocks = (ne + kEdgeBlock - 1) / kEdgeBlock;
+#pragma omp parallel
+  {
+    EdgeCorners E;
+    double beta[kEdgeBlock], length[kEdgeBlock];
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const std::size_t first = b * kEdgeBlock, n = std::min(kEdgeBlock, ne - first);
+      edge_block(mesh, adj, first, n, E, beta, length);
+      for (std::size_t m = 0; m < n; ++m) f(first + m, beta[m], length[m]);
+    }
+  }
 }
 
 }  // namespace
 
+double dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c1, const Vec3& c2) {
+  EdgeCorners E;
+  E.set(0, a, b, c1, c2);
+  double beta, length;
+  dihedral_kernel(1, E, &beta, &length);
+  return beta;
+}
+
 std::vector<double> dihedral_angles(const Mesh& mesh, const Adjacency& adj) {
-  const std::size_t ne = adj.edge_count();
-  std::vector<double> beta(ne);
-#pragma omp parallel for schedule(static)
-  for (std::size_t e = 0; e < ne; ++e) beta[e] = edge_dihedral_angle(mesh, adj, e);
+  std::vector<double> beta(adj.edge_count());
+  for_each_edge_angle(mesh, adj, [&](std::size_t e, double b, double) { beta[e] = b; });
   return beta;
 }
 
@@ -49,12 +112,9 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
   BallData d;
   const std::size_t ne = adj.edge_count();
   d.edge_weight.resize(ne);
-#pragma omp parallel for schedule(static)
-  for (std::size_t e = 0; e < ne; ++e) {
-    const auto [a, b] = adj.edge_vertices[e];
-    const double length = (mesh.points[b] - mesh.points[a]).norm();
-    d.edge_weight[e] = length > 0 ? edge_dihedral_angle(mesh, adj, e) / length : 0.0;
-  }
+  for_each_edge_angle(mesh, adj, [&](std::size_t e, double beta, double length) {
+    d.edge_weight[e] = length > 0 ? beta / length : 0.0;
+  });
   const std::size_t nv = mesh.points.size();
   d.stars.resize(nv);
 #pragma omp parallel for schedule(static, 4096)

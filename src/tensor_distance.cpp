@@ -4,11 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "tpdm/angle.hpp"
+
 namespace tpdm {
 
 double line_angle(const Vec3& u, const Vec3& v) {
   // atan2 keeps full precision near 0 and pi/2, unlike acos.
-  return std::atan2(u.cross(v).norm(), std::abs(u.dot(v)));
+  return polynomial_atan2(u.cross(v).norm(), std::abs(u.dot(v)));
 }
 
 double michelson_contrast(double k, double k2, double epsilon) {

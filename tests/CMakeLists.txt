@@ -4,6 +4,7 @@ add_executable(tpdm_tests
   surfaces.cpp
   test_reading.cpp
   test_adjacency.cpp
+  test_angle.cpp
   test_curvature.cpp
   test_matching.cpp
   test_roughness.cpp
