@@ -184,15 +184,15 @@ bool same_connectivity(const Mesh& a, const Mesh& b) {
 }
 
 EdgeCounts count_edges(const Adjacency& adjacency) {
+  std::size_t n[4] = {0, 0, 0, 0};
+  const std::size_t ne = adjacency.edge_count();
+#pragma omp parallel for schedule(static) reduction(+ : n[:4])
+  for (std::size_t e = 0; e < ne; ++e) ++n[static_cast<int>(adjacency.edge_kind[e])];
   EdgeCounts c;
-  for (EdgeKind k : adjacency.edge_kind) {
-    switch (k) {
-      case EdgeKind::interior: ++c.interior; break;
-      case EdgeKind::border: ++c.border; break;
-      case EdgeKind::non_manifold: ++c.non_manifold; break;
-      case EdgeKind::inconsistent: ++c.inconsistent; break;
-    }
-  }
+  c.interior = n[static_cast<int>(EdgeKind::interior)];
+  c.border = n[static_cast<int>(EdgeKind::border)];
+  c.non_manifold = n[static_cast<int>(EdgeKind::non_manifold)];
+  c.inconsistent = n[static_cast<int>(EdgeKind::inconsistent)];
   return c;
 }
 

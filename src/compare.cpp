@@ -87,14 +87,14 @@ const Mesh& cleaned(const Mesh& in, Mesh& copy, const char* which, std::vector<s
 constexpr int kStages = 7;
 
 // Sec. 3.1: projection of the (used) reference vertices onto the distorted surface.
-std::vector<SurfacePoint> match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
+SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
                                          const Mesh& distorted);
 
 // `seconds`: the stages already timed (the reference's, the connectivity,
 // the matching when `matches` holds it already).
 Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
-                         Clock::time_point start, std::vector<SurfacePoint> matches);
+                         Clock::time_point start, SurfacePoints matches);
 
 void report(const Options& o, const char* name, int index) {
   if (o.progress) o.progress(name, index, kStages);
@@ -135,14 +135,15 @@ void PreparedReference::finish() {
 
   // eps: a fraction of the average mean curvature of the reference (eq. 3, 5).
   epsilon = o.epsilon_ratio * average_mean_curvature(field, used);
-  double ballsum = 0;
-  std::size_t nused = 0;
-  for (std::size_t v = 0; v < reference.points.size(); ++v)
+  std::size_t ballsum = 0, nused = 0;
+  const std::size_t nv = reference.points.size();
+#pragma omp parallel for schedule(static) reduction(+ : ballsum, nused)
+  for (std::size_t v = 0; v < nv; ++v)
     if (used[v]) {
       ballsum += field.ball_size[v];
       ++nused;
     }
-  mean_ball_vertices = ballsum / static_cast<double>(nused);
+  mean_ball_vertices = static_cast<double>(ballsum) / static_cast<double>(nused);
 
   // Sec. 3.3: masking weights on the reference.
   report(o, "roughness", 3);
@@ -163,7 +164,7 @@ void PreparedReference::finish() {
     report(o, "touching components", 4);
     t = Clock::now();
     const SurfaceIndex self(reference);
-    const std::vector<SurfacePoint> self_matches = project_points(self, reference.points, used, 0.0);
+    const SurfacePoints self_matches = project_points(self, reference.points, used, 0.0);
     const std::vector<double> self_ltpdm =
         local_perceptual_distances(reference, field, field, self_matches, weight, epsilon, used);
     misprojected = misprojected_vertices(self_ltpdm);
@@ -209,7 +210,7 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
   // largest of the temporary arrays (~230 MB at 2M triangles).
   report(o, "matching", 1);
   const auto tm = Clock::now();
-  std::vector<SurfacePoint> matches = match_vertices(reference, referenced_vertices(reference), distorted);
+  SurfacePoints matches = match_vertices(reference, referenced_vertices(reference), distorted);
   const double matching_seconds = since(tm);
   const PreparedReference prepared(reference, std::move(ref_adj), o);
   StageSeconds seconds = prepared.seconds;
@@ -221,22 +222,25 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
 
 namespace {
 
-std::vector<SurfacePoint> match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
+SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
                                          const Mesh& distorted) {
   const SurfaceIndex index(distorted);
   // The distorted vertex of the same index, when there is one, bounds the
   // distance (often tightly: most distortions keep the connectivity).
   const std::vector<std::uint8_t> dist_used = referenced_vertices(distorted);
-  std::vector<double> bound(reference.points.size(), std::numeric_limits<double>::infinity());
-  for (std::size_t v = 0; v < std::min(reference.points.size(), distorted.points.size()); ++v)
-    if (dist_used[v]) bound[v] = (reference.points[v] - distorted.points[v]).norm();
+  const std::size_t n = reference.points.size(), shared = std::min(n, distorted.points.size());
+  FirstTouchVector<double> bound(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t v = 0; v < n; ++v)
+    bound[v] = v < shared && dist_used[v] ? (reference.points[v] - distorted.points[v]).norm()
+                                          : std::numeric_limits<double>::infinity();
   return project_points(index, reference.points, used, bound);
 }
 
 // The distorted mesh's side, with its connectivity; `matches` empty: not made yet.
 Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
-                         Clock::time_point start, std::vector<SurfacePoint> matches) {
+                         Clock::time_point start, SurfacePoints matches) {
   const Mesh& reference = prepared.mesh();
   const Options& o = prepared.options;
   Result res;
@@ -284,8 +288,11 @@ Result compare_distorted(const PreparedReference& prepared, const Mesh& distorte
   res.tpdm = minkowski_pooling(res.ltpdm, prepared.vertex_area, o.minkowski_p);
   res.score = psychometric_score(res.tpdm, o.score_a, o.score_b);
   res.ltpdm_p95 = percentile(res.ltpdm, o.local_percentile, prepared.used);
-  res.ltpdm_max = 0;
-  for (double x : res.ltpdm) res.ltpdm_max = std::max(res.ltpdm_max, x);
+  double top = 0;
+  const std::size_t nl = res.ltpdm.size();
+#pragma omp parallel for schedule(static) reduction(max : top)
+  for (std::size_t i = 0; i < nl; ++i) top = std::max(top, res.ltpdm[i]);
+  res.ltpdm_max = top;
   res.seconds.pooling = since(t);
   res.total_seconds = since(start);
   return res;

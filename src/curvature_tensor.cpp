@@ -9,6 +9,7 @@
 
 #include "tpdm/angle.hpp"
 #include "tpdm/error.hpp"
+#include "ordered_sum.hpp"
 
 namespace tpdm {
 
@@ -478,7 +479,6 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
   field.kmax.assign(nv, 0.0);
   field.dmin.resize(nv);  // Vec3's constructor writes nothing: the loop below touches them first
   field.dmax.resize(nv);
-  field.normal = vertex_normals(mesh, adj);
   field.ball_size.assign(nv, 0);
 #pragma omp parallel
   {
@@ -503,7 +503,7 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
                                                  options.compensate_borders);
         field.ball_size[v] = static_cast<std::uint32_t>(b.vertices);
         tensor[n] = b.tensor;
-        normal[n] = field.normal[v];
+        normal[n] = vertex_normal(mesh, adj, static_cast<Index>(v));  // not kept: 24 MB at 1M
         vertex[n++] = static_cast<Index>(v);
       }
       principal_curvatures(n, tensor, normal, principal);
@@ -520,14 +520,11 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
 }
 
 double average_mean_curvature(const CurvatureField& field, std::span<const std::uint8_t> used) {
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::size_t v = 0; v < field.size(); ++v)
-    if (used[v]) {
-      sum += 0.5 * (field.kmin[v] + field.kmax[v]);
-      ++n;
-    }
-  return n ? sum / static_cast<double>(n) : 0.0;
+  // x: sum of the mean curvatures, y: their count.
+  const Eigen::Vector2d s = ordered_sum(field.size(), Eigen::Vector2d(0, 0), [&](Eigen::Vector2d& a, std::size_t v) {
+    if (used[v]) a += Eigen::Vector2d(0.5 * (field.kmin[v] + field.kmax[v]), 1.0);
+  });
+  return s[1] > 0 ? s[0] / s[1] : 0.0;
 }
 
 CurvatureField curvature_tensors(const Mesh& mesh, double radius, const CurvatureOptions& options) {

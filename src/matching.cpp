@@ -226,19 +226,22 @@ SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance) const {
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(impl_->scene, &q, &context, query_callback, &s);
-  if (s.best.face == std::numeric_limits<Index>::max()) return SurfacePoint{0, {1, 0, 0}, std::numeric_limits<double>::infinity()};
+  if (s.best.face == std::numeric_limits<Index>::max()) return kNotProjected;
   s.best.distance = std::sqrt(s.best_d2);
   return s.best;
 }
 
-std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<const Vec3> points,
-                                         std::span<const std::uint8_t> active, std::span<const double> bounds) {
-  std::vector<SurfacePoint> out(points.size());
+SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
+                             std::span<const std::uint8_t> active, std::span<const double> bounds) {
+  SurfacePoints out(points.size());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(points.size());
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    if (!active.empty() && !active[k]) continue;
+    if (!active.empty() && !active[k]) {
+      out[k] = kNotProjected;
+      continue;
+    }
     // A little above the bound: the candidate that gave it must not be lost to rounding.
     SurfacePoint sp = index.closest(points[k], bounds[k] * (1 + 1e-9));
     if (!std::isfinite(sp.distance)) sp = index.closest(points[k]);
@@ -247,14 +250,14 @@ std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<co
   return out;
 }
 
-std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<const Vec3> points,
-                                         std::span<const std::uint8_t> active, double max_distance) {
-  std::vector<SurfacePoint> out(points.size());
+SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
+                             std::span<const std::uint8_t> active, double max_distance) {
+  SurfacePoints out(points.size());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(points.size());
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (!active.empty() && !active[static_cast<std::size_t>(i)]) continue;
-    out[static_cast<std::size_t>(i)] = index.closest(points[static_cast<std::size_t>(i)], max_distance);
+    const std::size_t k = static_cast<std::size_t>(i);
+    out[k] = !active.empty() && !active[k] ? kNotProjected : index.closest(points[k], max_distance);
   }
   return out;
 }

@@ -4,61 +4,77 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <limits>
+
+#include "ordered_sum.hpp"
 
 namespace tpdm {
 
+namespace {
+
+// Box of the points over referenced vertices, in the frame `axes` (columns)
+// about `origin`; the sum of two is the box of both.
+struct Extent {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Extent& operator+=(const Extent& o) {
+    lo = lo.cwiseMin(o.lo);
+    hi = hi.cwiseMax(o.hi);
+    return *this;
+  }
+};
+
+Extent extent(const Mesh& mesh, std::span<const std::uint8_t> used, const Eigen::Matrix3d& axes, const Vec3& origin) {
+  return ordered_sum(mesh.points.size(), Extent{}, [&](Extent& e, std::size_t v) {
+    if (!used[v]) return;
+    const Vec3 q = axes.transpose() * (mesh.points[v] - origin);
+    e.lo = e.lo.cwiseMin(q);
+    e.hi = e.hi.cwiseMax(q);
+  });
+}
+
+}  // namespace
+
 BoundingBox bounding_box(const Mesh& mesh) {
   const auto used = referenced_vertices(mesh);
+  const Extent e = extent(mesh, used, Eigen::Matrix3d::Identity(), Vec3::Zero());
+  if (!(e.lo[0] <= e.hi[0])) return BoundingBox{};  // no vertex used
   BoundingBox box;
-  box.min = Vec3::Constant(std::numeric_limits<double>::infinity());
-  box.max = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  bool any = false;
-  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-    if (!used[v]) continue;
-    box.min = box.min.cwiseMin(mesh.points[v]);
-    box.max = box.max.cwiseMax(mesh.points[v]);
-    any = true;
-  }
-  if (!any) box = BoundingBox{};
+  box.min = e.lo;
+  box.max = e.hi;
   return box;
 }
 
 double box_diagonal(const Mesh& mesh, BoxKind kind) {
   if (kind == BoxKind::axis_aligned) return bounding_box(mesh).diagonal();
   const auto used = referenced_vertices(mesh);
-  Vec3 mean = Vec3::Zero();
-  std::size_t n = 0;
-  for (std::size_t v = 0; v < mesh.points.size(); ++v)
-    if (used[v]) {
-      mean += mesh.points[v];
-      ++n;
-    }
-  if (n == 0) return 0.0;
-  mean /= static_cast<double>(n);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t v = 0; v < mesh.points.size(); ++v)
-    if (used[v]) {
-      const Vec3 d = mesh.points[v] - mean;
-      cov += d * d.transpose();
-    }
+  // Mean (x, y, z) and count (w) of the used vertices, then their covariance.
+  const Eigen::Vector4d sum = ordered_sum(mesh.points.size(), Eigen::Vector4d(0, 0, 0, 0),
+                                          [&](Eigen::Vector4d& s, std::size_t v) {
+                                            if (used[v]) s += Eigen::Vector4d(mesh.points[v][0], mesh.points[v][1],
+                                                                              mesh.points[v][2], 1.0);
+                                          });
+  if (sum[3] == 0) return 0.0;
+  const Vec3 mean = sum.head<3>() / sum[3];
+  const Eigen::Matrix3d cov = ordered_sum(mesh.points.size(), Eigen::Matrix3d(Eigen::Matrix3d::Zero()),
+                                          [&](Eigen::Matrix3d& c, std::size_t v) {
+                                            if (!used[v]) return;
+                                            const Vec3 d = mesh.points[v] - mean;
+                                            c += d * d.transpose();
+                                          });
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-  const Eigen::Matrix3d axes = solver.eigenvectors();
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  Vec3 hi = -lo;
-  for (std::size_t v = 0; v < mesh.points.size(); ++v)
-    if (used[v]) {
-      const Vec3 q = axes.transpose() * (mesh.points[v] - mean);
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-  return (hi - lo).norm();
+  const Extent e = extent(mesh, used, solver.eigenvectors(), mean);
+  return (e.hi - e.lo).norm();
 }
 
 std::vector<std::uint8_t> referenced_vertices(const Mesh& mesh) {
   std::vector<std::uint8_t> used(mesh.points.size(), 0);
-  for (const Triangle& t : mesh.triangles)
-    for (Index v : t) used[v] = 1;
+  const std::size_t nf = mesh.triangles.size();
+  // Parallel stores of the same value (relaxed atomics: no order needed).
+#pragma omp parallel for schedule(static)
+  for (std::size_t f = 0; f < nf; ++f)
+    for (Index v : mesh.triangles[f]) std::atomic_ref<std::uint8_t>(used[v]).store(1, std::memory_order_relaxed);
   return used;
 }
 
@@ -118,12 +134,14 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh, const Adjacency& adj) {
   const std::size_t nv = mesh.points.size();
   std::vector<Vec3> normal(nv);
 #pragma omp parallel for schedule(static, 4096)
-  for (std::size_t v = 0; v < nv; ++v) {
-    Vec3 n = Vec3::Zero();
-    for (Index f : adj.faces(static_cast<Index>(v))) n += area_vector(mesh, mesh.triangles[f]);
-    normal[v] = unit_or_zero(n);
-  }
+  for (std::size_t v = 0; v < nv; ++v) normal[v] = vertex_normal(mesh, adj, static_cast<Index>(v));
   return normal;
+}
+
+Vec3 vertex_normal(const Mesh& mesh, const Adjacency& adj, Index v) {
+  Vec3 n = Vec3::Zero();
+  for (Index f : adj.faces(v)) n += area_vector(mesh, mesh.triangles[f]);
+  return unit_or_zero(n);
 }
 
 double vertex_area(const Mesh& mesh, const Adjacency& adj, Index v) {

@@ -54,12 +54,13 @@ std::vector<double> cotangent_weights(const Mesh& mesh, const Adjacency& adj) {
   return w;
 }
 
-std::vector<double> direction_roughness(const Adjacency& adj, const CurvatureField& field) {
+std::vector<double> direction_roughness(const Adjacency& adj, const CurvatureField& field,
+                                        std::span<const Vec3> normal) {
   const std::size_t nv = field.size();
   std::vector<double> out(nv, 0.0);
 #pragma omp parallel for schedule(static, 4096)
   for (std::size_t i = 0; i < nv; ++i) {
-    const Vec3& n = field.normal[i];
+    const Vec3& n = normal[i];
     if (n.squaredNorm() == 0) continue;
     // Orthonormal basis (t1, t2) of the tangent plane.
     const Vec3 helper = std::abs(n[0]) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
@@ -119,7 +120,9 @@ std::vector<double> roughness_to_weight(std::span<const double> roughness, std::
   const double hi = percentile(roughness, o.high_percentile, mask);
   std::vector<double> w(roughness.size(), o.weight_max);
   if (!(hi > lo)) return w;  // degenerate range
-  for (std::size_t i = 0; i < roughness.size(); ++i) {
+  const std::size_t n = roughness.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
     const double t = std::clamp((roughness[i] - lo) / (hi - lo), 0.0, 1.0);
     w[i] = std::clamp(o.weight_max - t * (o.weight_max - o.weight_min), o.weight_min, o.weight_max);
   }
@@ -132,16 +135,18 @@ RoughnessWeights roughness_weights(const Mesh& mesh, const Adjacency& adj, const
   RoughnessWeights r;
   r.anisotropy.resize(nv);
   std::vector<std::uint8_t> used(nv), anisotropic(nv);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < nv; ++i) {
     r.anisotropy[i] = anisotropy(field.kmin[i], field.kmax[i], o.epsilon);
     used[i] = adj.face_offset[i] != adj.face_offset[i + 1];
     anisotropic[i] = used[i] && r.anisotropy[i] >= o.anisotropy_threshold;
   }
-  r.direction_roughness = direction_roughness(adj, field);
+  r.direction_roughness = direction_roughness(adj, field, vertex_normals(mesh, adj));
   r.curvature_roughness = curvature_roughness(adj, field, cotangent_weights(mesh, adj), o.epsilon);
   // The direction map is fitted on the anisotropic vertices only: elsewhere
   // directions are unreliable and RW_gamma is 1 anyway (docs/choices.md).
   r.rw_gamma = roughness_to_weight(r.direction_roughness, anisotropic, o);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < nv; ++i)
     if (!anisotropic[i]) r.rw_gamma[i] = 1.0;
   r.rw_kappa = roughness_to_weight(r.curvature_roughness, used, o);

@@ -1,24 +1,88 @@
 #include "tpdm/statistics.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace tpdm {
 
-double percentile(std::span<const double> values, double q, std::span<const std::uint8_t> mask) {
-  std::vector<double> v;
-  v.reserve(values.size());
+namespace {
+
+// Doubles as unsigned integers of the same order (negatives flipped).
+inline std::uint64_t order_key(double x) {
+  const auto u = std::bit_cast<std::uint64_t>(x);
+  return u >> 63 ? ~u : u | (std::uint64_t{1} << 63);
+}
+
+constexpr int kDigitBits = 16;
+constexpr std::size_t kDigits = std::size_t{1} << kDigitBits;
+constexpr std::size_t kFewEnough = 4096;  // candidates left to nth_element
+
+bool selected(std::span<const std::uint8_t> mask, std::size_t i) { return mask.empty() || mask[i]; }
+
+// The k-th smallest (0-based) of the selected values, exactly: radix
+// selection on order_key, 16 bits at a time from the top, each round a
+// parallel histogram of the values that share the digits chosen so far
+// (integer counts: the same for any thread count), until few candidates are
+// left for nth_element.
+double kth_smallest(std::span<const double> values, std::span<const std::uint8_t> mask, std::size_t k) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(values.size());
+  std::uint64_t prefix = 0;  // the digits chosen, in the top (64 - shift) bits
+  int shift = 64;
+  // Small sets: nth_element on them all (the histograms would cost more).
+  std::vector<std::size_t> count(values.size() > kDigits ? kDigits : 0);
+  while (shift > 0 && !count.empty()) {
+    const int next = shift - kDigitBits;
+    std::fill(count.begin(), count.end(), 0);
+#pragma omp parallel
+    {
+      std::vector<std::size_t> local(kDigits, 0);
+#pragma omp for schedule(static) nowait
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const auto j = static_cast<std::size_t>(i);
+        if (!selected(mask, j)) continue;
+        const std::uint64_t key = order_key(values[j]);
+        if (shift < 64 && key >> shift != prefix) continue;
+        ++local[(key >> next) & (kDigits - 1)];
+      }
+#pragma omp critical
+      for (std::size_t d = 0; d < kDigits; ++d) count[d] += local[d];
+    }
+    std::size_t d = 0;
+    while (k >= count[d]) k -= count[d++];
+    prefix = (prefix << kDigitBits) | d;
+    shift = next;
+    if (count[d] <= kFewEnough) break;
+  }
+  std::vector<double> candidates;
   for (std::size_t i = 0; i < values.size(); ++i)
-    if (mask.empty() || mask[i]) v.push_back(values[i]);
-  if (v.empty()) return 0.0;
-  const double pos = std::clamp(q, 0.0, 100.0) / 100.0 * static_cast<double>(v.size() - 1);
+    if (selected(mask, i) && (shift == 64 || (shift == 0 ? order_key(values[i]) == prefix
+                                                         : order_key(values[i]) >> shift == prefix)))
+      candidates.push_back(values[i]);
+  std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(k), candidates.end(),
+                   [](double a, double b) { return order_key(a) < order_key(b); });
+  return candidates[k];
+}
+
+}  // namespace
+
+double percentile(std::span<const double> values, double q, std::span<const std::uint8_t> mask) {
+  std::size_t m = values.size();
+  if (!mask.empty()) {
+    m = 0;
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(mask.size());
+#pragma omp parallel for schedule(static) reduction(+ : m)
+    for (std::ptrdiff_t i = 0; i < n; ++i) m += mask[static_cast<std::size_t>(i)] != 0;
+  }
+  if (m == 0) return 0.0;
+  const double pos = std::clamp(q, 0.0, 100.0) / 100.0 * static_cast<double>(m - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
   const double frac = pos - static_cast<double>(lo);
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
-  const double a = v[lo];
-  if (frac == 0 || lo + 1 >= v.size()) return a;
-  const double b = *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(lo) + 1, v.end());
+  const double a = kth_smallest(values, mask, lo);
+  if (frac == 0 || lo + 1 >= m) return a;
+  const double b = kth_smallest(values, mask, lo + 1);
   return a + frac * (b - a);
 }
 

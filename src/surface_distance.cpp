@@ -40,7 +40,7 @@ SurfaceSample sample_surface(const Mesh& mesh, const SamplingOptions& o) {
 }
 
 OneSidedDistance one_sided_distance(const SurfaceSample& from, const SurfaceIndex& to) {
-  const std::vector<SurfacePoint> proj = project_points(to, from.points);
+  const SurfacePoints proj = project_points(to, from.points);
   OneSidedDistance d;
   d.samples = proj.size();
   double sw = 0, s1 = 0, s2 = 0;

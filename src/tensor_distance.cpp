@@ -44,7 +44,7 @@ std::vector<double> local_perceptual_distances(const Mesh& distorted, const Curv
                                                std::span<const std::uint8_t> active) {
   const std::size_t nv = reference_field.size();
   std::vector<double> out(nv, 0.0);
-#pragma omp parallel for schedule(static, 4096)
+#pragma omp parallel for schedule(dynamic, 4096)
   for (std::size_t i = 0; i < nv; ++i) {
     if (!active[i] || !std::isfinite(matches[i].distance)) continue;
     const Principal r = principal_at(reference_field, static_cast<Index>(i));

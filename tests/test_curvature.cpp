@@ -408,12 +408,15 @@ TEST(Curvature, PrincipalCurvaturesTogetherAreEachAlone) {
   }
 }
 
-TEST(Curvature, FieldNormalsAreTheVertexNormals) {
-  // Computed per vertex in parallel, they must be vertex_normals' bits.
+TEST(Curvature, VertexNormalsFromTheConnectivityAreTheScatteredOnes) {
+  // Computed per vertex in parallel, they must be the scatter's bits.
   for (const Mesh& m : {torus(3.0, 1.0, 60, 20), hemisphere(1.0, 12, 40)}) {
-    const CurvatureField f = curvature_tensors(m, 0.05 * box_diagonal(m));
-    const std::vector<Vec3> expected = vertex_normals(m);
-    ASSERT_EQ(f.normal.size(), expected.size());
-    for (std::size_t v = 0; v < expected.size(); ++v) EXPECT_EQ(f.normal[v], expected[v]) << v;
+    const Adjacency adj = build_adjacency(m);
+    const std::vector<Vec3> expected = vertex_normals(m), got = vertex_normals(m, adj);
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t v = 0; v < expected.size(); ++v) {
+      EXPECT_EQ(got[v], expected[v]) << v;
+      EXPECT_EQ(vertex_normal(m, adj, static_cast<Index>(v)), expected[v]) << v;
+    }
   }
 }

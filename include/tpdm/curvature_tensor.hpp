@@ -134,7 +134,6 @@ void principal_curvatures(std::size_t n, const Mat3* tensors, const Vec3* normal
 struct CurvatureField {
   std::vector<double> kmin, kmax;
   std::vector<Vec3> dmin, dmax;
-  std::vector<Vec3> normal;             // area-weighted vertex normal
   std::vector<std::uint32_t> ball_size;  // vertices inside each ball
   std::size_t size() const { return kmin.size(); }
 };

@@ -15,15 +15,21 @@
 #include <span>
 #include <vector>
 
+#include "tpdm/first_touch.hpp"
 #include "tpdm/mesh.hpp"
 
 namespace tpdm {
 
+// No member initializers: arrays of them are left unwritten until the
+// parallel loop that fills them (first_touch.hpp).
 struct SurfacePoint {
-  Index face = 0;
-  std::array<double, 3> bary{1.0, 0.0, 0.0};  // weights of face's vertices 0, 1, 2
-  double distance = std::numeric_limits<double>::infinity();
+  Index face;
+  std::array<double, 3> bary;  // weights of face's vertices 0, 1, 2
+  double distance;             // infinite: not projected
 };
+// What a point gets that is not projected (inactive, or nothing within reach).
+inline constexpr SurfacePoint kNotProjected{0, {1.0, 0.0, 0.0}, std::numeric_limits<double>::infinity()};
+using SurfacePoints = FirstTouchVector<SurfacePoint>;
 
 // Closest point of a triangle to p, exact in double precision (Ericson's
 // region test); returns the squared distance and fills bary.
@@ -48,15 +54,15 @@ class SurfaceIndex {
 };
 
 // Projects every point whose `active` flag is set (all when active is empty),
-// in parallel.
-std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<const Vec3> points,
+// in parallel; the others get kNotProjected.
+SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
                                          std::span<const std::uint8_t> active = {},
                                          double max_distance = std::numeric_limits<double>::infinity());
 
 // The same, with a bound per point on its distance to the surface (any point
 // of the surface gives one): the search starts at that radius. The result is
 // the same as without bounds; only the search is shorter.
-std::vector<SurfacePoint> project_points(const SurfaceIndex& index, std::span<const Vec3> points,
+SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
                                          std::span<const std::uint8_t> active, std::span<const double> bounds);
 
 }  // namespace tpdm

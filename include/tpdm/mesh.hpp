@@ -70,6 +70,7 @@ std::vector<double> triangle_areas(const Mesh& mesh);
 // its triangles in triangle order either way).
 std::vector<Vec3> vertex_normals(const Mesh& mesh);
 std::vector<Vec3> vertex_normals(const Mesh& mesh, const Adjacency& adjacency);
+Vec3 vertex_normal(const Mesh& mesh, const Adjacency& adjacency, Index v);
 
 // s_i of eq. 6: one third of the total area of the triangles around vertex i.
 // With the connectivity: per vertex in parallel, the same bits (vertex_area

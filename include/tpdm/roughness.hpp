@@ -51,7 +51,9 @@ double axial_circular_std(double sum_cos2, double sum_sin2, std::size_t n);
 std::vector<double> cotangent_weights(const Mesh& mesh, const Adjacency& adjacency);
 
 // Raw roughness values (before mapping).
-std::vector<double> direction_roughness(const Adjacency& adjacency, const CurvatureField& field);
+// `normal`: the vertex normals (vertex_normals), for the tangent planes.
+std::vector<double> direction_roughness(const Adjacency& adjacency, const CurvatureField& field,
+                                        std::span<const Vec3> normal);
 std::vector<double> curvature_roughness(const Adjacency& adjacency, const CurvatureField& field,
                                         const std::vector<double>& cot_weights, double epsilon);
 
