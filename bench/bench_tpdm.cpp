@@ -2,6 +2,7 @@
 // generated meshes of 10k to 4M vertices; the growth of the curvature stage
 // with the ball population; scaling at a fixed population; thread speed-up.
 // Not a test: run it by hand (README, "Benchmark").
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,7 +14,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -47,24 +47,27 @@ double min_timed(int n, F&& f) {
   return best;
 }
 
-// Runs f in a child process; returns its JSON and its peak resident memory.
-json in_child(const std::function<json()>& f) {
+// Runs `tpdm_bench --child-compare REF DIST MAP` (compare_files in a fresh
+// process, as `tpdm compare` runs: its own memory, no thread pool inherited
+// through fork); returns its JSON and its peak resident memory.
+json in_child(const std::string& ref_path, const std::string& dist_path, const std::string& map_path) {
   int fd[2];
   if (pipe(fd) != 0) return {{"error", "pipe"}};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fd[0]);
-    std::string out;
-    try {
-      out = f().dump();
-    } catch (const std::exception& e) {
-      out = json{{"error", e.what()}}.dump();
-    }
-    if (write(fd[1], out.data(), out.size()) < 0) _exit(1);
-    close(fd[1]);
-    _exit(0);
-  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fd[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fd[0]);
+  std::string self = "/proc/self/exe", mode = "--child-compare";
+  std::vector<char*> args = {self.data(), mode.data(), const_cast<char*>(ref_path.c_str()),
+                             const_cast<char*>(dist_path.c_str()), const_cast<char*>(map_path.c_str()), nullptr};
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, self.c_str(), &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
   close(fd[1]);
+  if (err != 0) {
+    close(fd[0]);
+    return {{"error", "spawn"}};
+  }
   std::string text;
   char buf[4096];
   ssize_t n;
@@ -144,6 +147,16 @@ std::vector<std::size_t> parse_sizes(const std::string& s) {
 
 int main(int argc, char** argv) {
   restart_with_huge_pages(argv);  // as the tpdm command does
+  if (argc == 5 && std::string(argv[1]) == "--child-compare") {
+    std::string out;
+    try {
+      out = compare_files(argv[2], argv[3], argv[4]).dump();
+    } catch (const std::exception& e) {
+      out = json{{"error", e.what()}}.dump();
+    }
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return 0;
+  }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured
   std::string sizes_arg = "10k,100k,1M,4M", json_path, dir = (std::filesystem::temp_directory_path() / "tpdm_bench").string();
   std::size_t sweep_size = 1000000, retri_max = 1000000;
@@ -196,9 +209,8 @@ int main(int argc, char** argv) {
         size["read_off"] = timed([&] { read_mesh(dir + "/ref.off"); });
       }
     }
-    json noisy = in_child([&] { return compare_files(ref_path, dist_path, dir + "/map.ply"); });
-    json retri = n <= retri_max ? in_child([&] { return compare_files(ref_path, retri_path, dir + "/map.ply"); })
-                                : json{{"skipped", true}};
+    json noisy = in_child(ref_path, dist_path, dir + "/map.ply");
+    json retri = n <= retri_max ? in_child(ref_path, retri_path, dir + "/map.ply") : json{{"skipped", true}};
     size["noise"] = noisy;
     size["retriangulated"] = retri;
     for (const json* j : {&noisy, &retri}) {
