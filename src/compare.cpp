@@ -88,7 +88,7 @@ constexpr int kStages = 7;
 
 // Sec. 3.1: projection of the (used) reference vertices onto the distorted surface.
 SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
-                                         const Mesh& distorted);
+                             const Mesh& distorted);
 
 // `seconds`: the stages already timed (the reference's, the connectivity,
 // the matching when `matches` holds it already).
@@ -223,7 +223,7 @@ Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options
 namespace {
 
 SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
-                                         const Mesh& distorted) {
+                             const Mesh& distorted) {
   const SurfaceIndex index(distorted);
   // The distorted vertex of the same index, when there is one, bounds the
   // distance (often tightly: most distortions keep the connectivity).

@@ -56,13 +56,13 @@ class SurfaceIndex {
 // Projects every point whose `active` flag is set (all when active is empty),
 // in parallel; the others get kNotProjected.
 SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
-                                         std::span<const std::uint8_t> active = {},
-                                         double max_distance = std::numeric_limits<double>::infinity());
+                             std::span<const std::uint8_t> active = {},
+                             double max_distance = std::numeric_limits<double>::infinity());
 
 // The same, with a bound per point on its distance to the surface (any point
 // of the surface gives one): the search starts at that radius. The result is
 // the same as without bounds; only the search is shorter.
 SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
-                                         std::span<const std::uint8_t> active, std::span<const double> bounds);
+                             std::span<const std::uint8_t> active, std::span<const double> bounds);
 
 }  // namespace tpdm
