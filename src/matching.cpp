@@ -231,35 +231,35 @@ SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance) const {
   return s.best;
 }
 
-SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
-                             std::span<const std::uint8_t> active, std::span<const double> bounds) {
+namespace {
+
+// closest(k) for every active point k, in parallel; kNotProjected for the others.
+template <class Closest>
+SurfacePoints project_each(std::span<const Vec3> points, std::span<const std::uint8_t> active, Closest closest) {
   SurfacePoints out(points.size());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(points.size());
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    if (!active.empty() && !active[k]) {
-      out[k] = kNotProjected;
-      continue;
-    }
-    // A little above the bound: the candidate that gave it must not be lost to rounding.
-    SurfacePoint sp = index.closest(points[k], bounds[k] * (1 + 1e-9));
-    if (!std::isfinite(sp.distance)) sp = index.closest(points[k]);
-    out[k] = sp;
+    out[k] = !active.empty() && !active[k] ? kNotProjected : closest(k);
   }
   return out;
 }
 
+}  // namespace
+
+SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
+                             std::span<const std::uint8_t> active, std::span<const double> bounds) {
+  return project_each(points, active, [&](std::size_t k) {
+    // A little above the bound: the candidate that gave it must not be lost to rounding.
+    const SurfacePoint sp = index.closest(points[k], bounds[k] * (1 + 1e-9));
+    return std::isfinite(sp.distance) ? sp : index.closest(points[k]);
+  });
+}
+
 SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
                              std::span<const std::uint8_t> active, double max_distance) {
-  SurfacePoints out(points.size());
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(points.size());
-#pragma omp parallel for schedule(dynamic, 1024)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    out[k] = !active.empty() && !active[k] ? kNotProjected : index.closest(points[k], max_distance);
-  }
-  return out;
+  return project_each(points, active, [&](std::size_t k) { return index.closest(points[k], max_distance); });
 }
 
 }  // namespace tpdm

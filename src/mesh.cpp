@@ -25,20 +25,32 @@ struct Extent {
   }
 };
 
-Extent extent(const Mesh& mesh, std::span<const std::uint8_t> used, const Eigen::Matrix3d& axes, const Vec3& origin) {
+// `frame(p)`: a point's coordinates in the box's frame.
+template <class Frame>
+Extent extent(const Mesh& mesh, std::span<const std::uint8_t> used, Frame frame) {
   return ordered_sum(mesh.points.size(), Extent{}, [&](Extent& e, std::size_t v) {
     if (!used[v]) return;
-    const Vec3 q = axes.transpose() * (mesh.points[v] - origin);
+    const Vec3 q = frame(mesh.points[v]);
     e.lo = e.lo.cwiseMin(q);
     e.hi = e.hi.cwiseMax(q);
   });
+}
+
+// f(v) for every vertex, in parallel.
+template <class T, class F>
+std::vector<T> per_vertex(const Mesh& mesh, F f) {
+  const std::size_t nv = mesh.points.size();
+  std::vector<T> out(nv);
+#pragma omp parallel for schedule(static, 4096)
+  for (std::size_t v = 0; v < nv; ++v) out[v] = f(static_cast<Index>(v));
+  return out;
 }
 
 }  // namespace
 
 BoundingBox bounding_box(const Mesh& mesh) {
   const auto used = referenced_vertices(mesh);
-  const Extent e = extent(mesh, used, Eigen::Matrix3d::Identity(), Vec3::Zero());
+  const Extent e = extent(mesh, used, [](const Vec3& p) { return p; });
   if (!(e.lo[0] <= e.hi[0])) return BoundingBox{};  // no vertex used
   BoundingBox box;
   box.min = e.lo;
@@ -64,7 +76,8 @@ double box_diagonal(const Mesh& mesh, BoxKind kind) {
                                             c += d * d.transpose();
                                           });
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-  const Extent e = extent(mesh, used, solver.eigenvectors(), mean);
+  const Eigen::Matrix3d axes = solver.eigenvectors();
+  const Extent e = extent(mesh, used, [&](const Vec3& p) -> Vec3 { return axes.transpose() * (p - mean); });
   return (e.hi - e.lo).norm();
 }
 
@@ -131,11 +144,7 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh) {
 }
 
 std::vector<Vec3> vertex_normals(const Mesh& mesh, const Adjacency& adj) {
-  const std::size_t nv = mesh.points.size();
-  std::vector<Vec3> normal(nv);
-#pragma omp parallel for schedule(static, 4096)
-  for (std::size_t v = 0; v < nv; ++v) normal[v] = vertex_normal(mesh, adj, static_cast<Index>(v));
-  return normal;
+  return per_vertex<Vec3>(mesh, [&](Index v) { return vertex_normal(mesh, adj, v); });
 }
 
 Vec3 vertex_normal(const Mesh& mesh, const Adjacency& adj, Index v) {
@@ -151,11 +160,7 @@ double vertex_area(const Mesh& mesh, const Adjacency& adj, Index v) {
 }
 
 std::vector<double> vertex_areas(const Mesh& mesh, const Adjacency& adj) {
-  const std::size_t nv = mesh.points.size();
-  std::vector<double> s(nv);
-#pragma omp parallel for schedule(static, 4096)
-  for (std::size_t v = 0; v < nv; ++v) s[v] = vertex_area(mesh, adj, static_cast<Index>(v));
-  return s;
+  return per_vertex<double>(mesh, [&](Index v) { return vertex_area(mesh, adj, v); });
 }
 
 std::vector<double> vertex_areas(const Mesh& mesh) {

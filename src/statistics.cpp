@@ -66,6 +66,27 @@ double kth_smallest(std::span<const double> values, std::span<const std::uint8_t
   return candidates[k];
 }
 
+// The (k+1)-th smallest, knowing a, the k-th: a again when more than k + 1
+// values are <= a, else the smallest value above a (one parallel pass).
+double after_kth(std::span<const double> values, std::span<const std::uint8_t> mask, std::size_t k, double a) {
+  const std::uint64_t ka = order_key(a);
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(values.size());
+  std::size_t at_most = 0;
+  std::uint64_t above = ~std::uint64_t{0};
+#pragma omp parallel for schedule(static) reduction(+ : at_most) reduction(min : above)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto j = static_cast<std::size_t>(i);
+    if (!selected(mask, j)) continue;
+    const std::uint64_t key = order_key(values[j]);
+    if (key <= ka) ++at_most;
+    else above = std::min(above, key);
+  }
+  if (at_most > k + 1) return a;
+  // The value whose key is `above` (the key is a bijection).
+  const std::uint64_t u = above >> 63 ? above & ~(std::uint64_t{1} << 63) : ~above;
+  return std::bit_cast<double>(u);
+}
+
 }  // namespace
 
 double percentile(std::span<const double> values, double q, std::span<const std::uint8_t> mask) {
@@ -82,7 +103,7 @@ double percentile(std::span<const double> values, double q, std::span<const std:
   const double frac = pos - static_cast<double>(lo);
   const double a = kth_smallest(values, mask, lo);
   if (frac == 0 || lo + 1 >= m) return a;
-  const double b = kth_smallest(values, mask, lo + 1);
+  const double b = after_kth(values, mask, lo, a);
   return a + frac * (b - a);
 }
 
