@@ -52,6 +52,7 @@ add_library(tpdm
   src/evaluation.cpp
   src/parallel.cpp
   src/huge_pages.cpp
+  src/memory_check.cpp
 )
 target_include_directories(tpdm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 
 #include "ordered_sum.hpp"
@@ -96,8 +97,26 @@ bool is_degenerate(const Mesh& mesh, const Triangle& t) {
   const Vec3& a = mesh.points[t[0]];
   const Vec3& b = mesh.points[t[1]];
   const Vec3& c = mesh.points[t[2]];
-  const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-  return !((b - a).cross(c - a).norm() > 1e-12 * longest);
+  Vec3 u = b - a, v = c - a, w = c - b;
+  // Scale-free: the test compares the area with the squared longest edge, so
+  // the edges may be scaled by any power of two (exactly); they are when
+  // their squares would underflow or overflow (or their differences do).
+  const double s = std::max({u.cwiseAbs().maxCoeff(), v.cwiseAbs().maxCoeff(), w.cwiseAbs().maxCoeff()});
+  if (!(s > 0x1p-250 && s < 0x1p250)) {
+    if (!std::isfinite(s)) {  // differences overflow: halve first
+      u = 0.5 * b - 0.5 * a;
+      v = 0.5 * c - 0.5 * a;
+      w = 0.5 * c - 0.5 * b;
+    }
+    const double m = std::max({u.cwiseAbs().maxCoeff(), v.cwiseAbs().maxCoeff(), w.cwiseAbs().maxCoeff()});
+    if (!(m > 0) || !std::isfinite(m)) return true;
+    const double scale = std::ldexp(1.0, -std::ilogb(m));
+    u *= scale;
+    v *= scale;
+    w *= scale;
+  }
+  const double longest = std::max({u.squaredNorm(), w.squaredNorm(), v.squaredNorm()});
+  return !(u.cross(v).norm() > 1e-12 * longest);
 }
 
 std::size_t drop_degenerate_triangles(Mesh& mesh) {

@@ -1,5 +1,6 @@
 // OBJ: "v x y z", "f a b c ..." with a, a/t, a//n or a/t/n references,
-// 1-based or negative (relative). Other statements are ignored.
+// 1-based or negative (relative); a backslash at the end of a line continues
+// it. Other statements are ignored.
 #include <vector>
 
 #include "reading_detail.hpp"
@@ -7,7 +8,7 @@
 namespace tpdm::detail {
 
 Mesh parse_obj(std::string_view bytes, const std::string& name, ReadReport* report) {
-  TextCursor in(bytes.data(), bytes.data() + bytes.size(), name);
+  TextCursor in(bytes.data(), bytes.data() + bytes.size(), name, 1, /*continuations=*/true);
   MeshBuilder builder(name);
   builder.reserve(bytes.size() / 40, bytes.size() / 20);
   std::vector<Index> polygon;

@@ -2,6 +2,7 @@
 // Tokens may be spread over lines; '#' starts a comment.
 #include <vector>
 
+#include "memory_check.hpp"
 #include "reading_detail.hpp"
 
 namespace tpdm::detail {
@@ -33,6 +34,7 @@ Mesh parse_off(std::string_view bytes, const std::string& name, ReadReport* repo
   const std::size_t nf = count_from(in, "face count", bytes.size() / 8 + 1);
   (void)count_from(in, "edge count", bytes.size());
 
+  require_memory(nv * sizeof(Vec3) + 2 * nf * sizeof(Triangle), name, "the mesh its header announces");
   MeshBuilder builder(name);
   builder.reserve(nv, nf * 2);
   in.next_line();

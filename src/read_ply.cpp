@@ -1,11 +1,14 @@
 // PLY: ascii, binary_little_endian and binary_big_endian. Reads x, y, z of
-// "vertex" and the index list ("vertex_indices" or "vertex_index") of "face";
-// every other element and property is parsed and skipped.
+// "vertex", the index list ("vertex_indices" or "vertex_index") of "face"
+// and of "tristrips" (strips with -1 restarts); every other element and
+// property is parsed and skipped, and checked for its type only (a NaN in a
+// normal or a colour is not an error: the metric does not read it).
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <vector>
 
+#include "memory_check.hpp"
 #include "reading_detail.hpp"
 
 namespace tpdm::detail {
@@ -99,14 +102,20 @@ struct Header {
 
 Header parse_header(std::string_view bytes, const std::string& name) {
   Header h;
-  const std::size_t end_pos = bytes.find("end_header");
   if (bytes.compare(0, 3, "ply") != 0) throw_input_error(name, 1, "not a PLY file: missing 'ply' magic");
-  if (end_pos == std::string::npos) throw_input_error(name, 0, "truncated PLY header: no 'end_header'");
-  TextCursor in(bytes.data(), bytes.data() + end_pos, name);
+  if (bytes.find("end_header") == std::string::npos) throw_input_error(name, 0, "truncated PLY header: no 'end_header'");
+  // Line by line: 'end_header' ends the header only as a line of its own (not inside a comment).
+  TextCursor in(bytes.data(), bytes.data() + bytes.size(), name);
   in.next_line();  // "ply"
-  bool have_format = false;
+  bool have_format = false, ended = false;
   while (!in.at_end()) {
     const std::string_view key = in.token_on_line();
+    if (key == "end_header") {
+      h.body_line = in.line() + 1;
+      in.next_line();
+      ended = true;
+      break;
+    }
     if (key == "format") {
       const std::string_view f = in.token_on_line();
       if (f == "ascii") h.format = Header::Format::ascii;
@@ -142,20 +151,29 @@ Header parse_header(std::string_view bytes, const std::string& name) {
     }
     in.next_line();
   }
+  if (!ended) throw_input_error(name, 0, "truncated PLY header: no 'end_header' line");
   if (!have_format) throw_input_error(name, 0, "PLY header has no 'format' line");
-  h.body_line = in.line() + 1;
-  std::size_t pos = end_pos + std::strlen("end_header");
-  if (pos < bytes.size() && bytes[pos] == '\r') ++pos;
-  if (pos < bytes.size() && bytes[pos] == '\n') ++pos;
-  h.body_offset = pos;
+  h.body_offset = static_cast<std::size_t>(in.position() - bytes.data());
   return h;
 }
 
-// Where x, y, z and the face list sit in their elements.
+// Where x, y, z and the face and strip lists sit in their elements.
 struct Layout {
-  int vertex_element = -1, face_element = -1;
-  int x = -1, y = -1, z = -1, indices = -1;
+  int vertex_element = -1, face_element = -1, strip_element = -1;
+  int x = -1, y = -1, z = -1, indices = -1, strip_indices = -1;
 };
+
+// The index list of a face or strip element; -1 when it has none.
+int index_list(const PlyElement& el, const std::string& name) {
+  int found = -1;
+  for (std::size_t k = 0; k < el.properties.size(); ++k) {
+    const PlyProperty& p = el.properties[k];
+    if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) found = static_cast<int>(k);
+  }
+  if (found >= 0 && !is_integer_type(el.properties[static_cast<std::size_t>(found)].type))
+    throw_input_error(name, el.line, "PLY " + el.name + " indices must be integers");
+  return found;
+}
 
 Layout find_layout(const Header& h, const std::string& name) {
   Layout l;
@@ -173,17 +191,17 @@ Layout find_layout(const Header& h, const std::string& name) {
       if (l.x < 0 || l.y < 0 || l.z < 0) throw_input_error(name, el.line, "PLY vertex element lacks x, y or z");
     } else if (el.name == "face" && l.face_element < 0) {
       l.face_element = static_cast<int>(e);
-      for (std::size_t k = 0; k < el.properties.size(); ++k) {
-        const PlyProperty& p = el.properties[k];
-        if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) l.indices = static_cast<int>(k);
-      }
+      l.indices = index_list(el, name);
       if (l.indices < 0) throw_input_error(name, el.line, "PLY face element lacks a 'vertex_indices' list");
-      if (!is_integer_type(el.properties[static_cast<std::size_t>(l.indices)].type))
-        throw_input_error(name, el.line, "PLY face indices must be integers");
+    } else if (el.name == "tristrips" && l.strip_element < 0) {
+      l.strip_element = static_cast<int>(e);
+      l.strip_indices = index_list(el, name);
+      if (l.strip_indices < 0) throw_input_error(name, el.line, "PLY tristrips element lacks a 'vertex_indices' list");
     }
   }
   if (l.vertex_element < 0) throw_input_error(name, 0, "empty mesh: PLY file has no vertex element");
-  if (l.face_element < 0) throw_input_error(name, 0, "empty mesh: PLY file has no face element");
+  if (l.face_element < 0 && l.strip_element < 0)
+    throw_input_error(name, 0, "empty mesh: PLY file has no face element (nor tristrips)");
   return l;
 }
 
@@ -194,16 +212,17 @@ class ValueSource {
       : ascii_(h.format == Header::Format::ascii),
         text_(bytes.data() + h.body_offset, bytes.data() + bytes.size(), name, h.body_line),
         binary_(bytes.data() + h.body_offset, bytes.data() + bytes.size(), h.format == Header::Format::big, name) {}
-  double next(PlyType t, const char* what) {
+  // `finite`: NaN and infinities are errors (coordinates); other values are taken as they are.
+  double next(PlyType t, const char* what, bool finite) {
     if (!ascii_) {
       const double v = binary_.read(t, what);
-      if (!std::isfinite(v)) throw_input_error(text_.name(), 0, std::string("non-finite value (expected ") + what + ")");
+      if (finite && !std::isfinite(v)) throw_input_error(text_.name(), 0, std::string("non-finite value (expected ") + what + ")");
       return v;
     }
     const std::string_view tok = text_.token_any();
     if (tok.empty()) fail(std::string("truncated file: data ends before ") + what);
     if (is_integer_type(t)) return static_cast<double>(parse_integer(text_, tok, what));
-    return parse_coordinate(text_, tok, what);
+    return finite ? parse_coordinate(text_, tok, what) : parse_any_number(text_, tok, what);
   }
   [[noreturn]] void fail(const std::string& message) const {
     throw_input_error(text_.name(), ascii_ ? text_.line() : 0, message);
@@ -224,13 +243,12 @@ class ValueSource {
 bool read_plain_binary(std::string_view bytes, const Header& h, const Layout& l, MeshBuilder& builder) {
   if (h.format == Header::Format::ascii || (h.format == Header::Format::big) != (std::endian::native == std::endian::big))
     return false;
-  if (h.elements.size() != 2 || l.vertex_element != 0 || l.face_element != 1) return false;
+  if (h.elements.size() != 2 || l.vertex_element != 0 || l.face_element != 1 || l.strip_element >= 0) return false;
   const PlyElement& ve = h.elements[0];
   const PlyElement& fe = h.elements[1];
-  // Every floating-point property is checked (as the general reader does), x, y, z kept.
+  // x, y, z are kept and checked (as the general reader does); the other properties are skipped.
   std::size_t record = 0, offset[3] = {0, 0, 0};
   bool wide[3] = {true, true, true};
-  std::vector<std::pair<std::size_t, bool>> floats;  // offset, double
   const int axis[3] = {l.x, l.y, l.z};
   for (std::size_t k = 0; k < ve.properties.size(); ++k) {
     const PlyProperty& p = ve.properties[k];
@@ -242,7 +260,6 @@ bool read_plain_binary(std::string_view bytes, const Header& h, const Layout& l,
         offset[a] = record;
         wide[a] = p.type == PlyType::float64;
       }
-    if (is_float) floats.emplace_back(record, p.type == PlyType::float64);
     record += type_size(p.type);
   }
   if (fe.properties.size() != 1) return false;
@@ -273,9 +290,8 @@ bool read_plain_binary(std::string_view bytes, const Header& h, const Layout& l,
   };
   m.points.resize(nv);
   for (std::size_t v = 0; v < nv; ++v, p += record) {
-    for (const auto& [at, is_double] : floats)
-      if (!std::isfinite(value(p + at, is_double))) return give_up();
     for (int a = 0; a < 3; ++a) m.points[v][a] = value(p + offset[a], wide[a]);
+    if (!m.points[v].allFinite()) return give_up();
   }
   m.triangles.resize(nf);
   for (std::size_t f = 0; f < nf; ++f, p += count_size + 12) {
@@ -310,44 +326,51 @@ Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* repo
     if (minimum > bytes.size() - h.body_offset) throw_input_error(name, 0, "truncated file: body shorter than the header says");
   }
   const std::size_t nv = h.elements[static_cast<std::size_t>(l.vertex_element)].count;
+  const std::size_t nf = l.face_element >= 0 ? h.elements[static_cast<std::size_t>(l.face_element)].count : 0;
+  require_memory(nv * sizeof(Vec3) + 2 * nf * sizeof(Triangle), name, "the mesh its header announces");
   MeshBuilder builder(name);
   if (read_plain_binary(bytes, h, l, builder)) return builder.finish(report);
-  builder.reserve(nv, h.elements[static_cast<std::size_t>(l.face_element)].count * 2);
+  builder.reserve(nv, nf * 2);
   ValueSource src(bytes, h, name);
   std::vector<Index> polygon;
   for (std::size_t e = 0; e < h.elements.size(); ++e) {
     const PlyElement& el = h.elements[e];
     const bool is_vertex = static_cast<int>(e) == l.vertex_element;
     const bool is_face = static_cast<int>(e) == l.face_element;
+    const bool is_strip = static_cast<int>(e) == l.strip_element;
     for (std::size_t i = 0; i < el.count; ++i) {
       Vec3 p = Vec3::Zero();
       for (std::size_t k = 0; k < el.properties.size(); ++k) {
         const PlyProperty& prop = el.properties[k];
         const int ki = static_cast<int>(k);
         if (!prop.is_list) {
-          const double v = src.next(prop.type, is_vertex ? "a vertex coordinate" : "a property value");
-          if (is_vertex) {
-            if (ki == l.x) p[0] = v;
-            if (ki == l.y) p[1] = v;
-            if (ki == l.z) p[2] = v;
-          }
+          const bool coordinate = is_vertex && (ki == l.x || ki == l.y || ki == l.z);
+          const double v = src.next(prop.type, coordinate ? "a vertex coordinate" : "a property value", coordinate);
+          if (coordinate) p[ki == l.x ? 0 : ki == l.y ? 1 : 2] = v;
           continue;
         }
-        const double count = src.next(prop.count_type, "a list count");
+        const double count = src.next(prop.count_type, "a list count", true);
         const bool indices = is_face && ki == l.indices;
+        const bool strip = is_strip && ki == l.strip_indices;
         if (count < 0 || count > static_cast<double>(bytes.size())) src.fail("bad list count " + std::to_string(count));
         if (indices && count < 3) src.fail("face with " + std::to_string(static_cast<long long>(count)) + " vertices (at least 3 needed)");
-        if (indices) polygon.clear();
+        if (indices || strip) polygon.clear();
         for (std::size_t j = 0; j < static_cast<std::size_t>(count); ++j) {
-          const double v = src.next(prop.type, indices ? "a vertex index" : "a list value");
-          if (indices) {
+          const double v = src.next(prop.type, indices || strip ? "a vertex index" : "a list value", indices || strip);
+          if (strip && (v == -1 || (prop.type == PlyType::uint32 && v == 4294967295.0))) {  // restart
+            builder.add_strip(polygon);
+            polygon.clear();
+            continue;
+          }
+          if (indices || strip) {
             if (v < 0 || v >= static_cast<double>(nv))
-              src.fail("face " + std::to_string(i) + ": vertex index " + std::to_string(static_cast<long long>(v)) +
-                       " out of range [0, " + std::to_string(nv) + ")");
+              src.fail(std::string(indices ? "face " : "strip ") + std::to_string(i) + ": vertex index " +
+                       std::to_string(static_cast<long long>(v)) + " out of range [0, " + std::to_string(nv) + ")");
             polygon.push_back(static_cast<Index>(v));
           }
         }
         if (indices) builder.add_polygon(polygon);
+        if (strip) builder.add_strip(polygon);
       }
       if (is_vertex) builder.add_point(p);
     }

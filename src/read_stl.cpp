@@ -1,12 +1,16 @@
 // STL: binary (80-byte header, count, 50 bytes per facet) or ascii
-// ("solid ... facet ... vertex x y z ... endsolid"). Corners with identical
-// coordinates are welded into one vertex, so that the surface is connected.
+// ("solid ... facet ... vertex x y z ... endsolid", keywords in any case).
+// Binary when the facet count fits the file's size, even if the header starts
+// with "solid" (many exporters write it there); bytes after the last facet are
+// ignored with a warning. Corners with identical coordinates are welded into
+// one vertex, so that the surface is connected.
 #include <bit>
 #include <cctype>
 #include <cstring>
 #include <unordered_map>
 #include <vector>
 
+#include "memory_check.hpp"
 #include "reading_detail.hpp"
 
 namespace tpdm::detail {
@@ -49,16 +53,22 @@ std::uint32_t read_le32(const char* p) {
 
 float read_le_float(const char* p) { return std::bit_cast<float>(read_le32(p)); }
 
-bool looks_ascii(std::string_view bytes) {
-  std::size_t i = 0;
+// The facet count of a binary file fits its size: 84 + 50 n bytes, or more.
+// Ascii text cannot pass for one below 7 GB (bytes 80-83 are printable or
+// white space, so n >= 0x09090909).
+bool fits_binary(std::string_view bytes) {
+  if (bytes.size() < 84) return false;
+  const std::uint32_t n = read_le32(bytes.data() + 80);
+  return 84 + 50ull * n <= bytes.size();
+}
+
+bool starts_with_solid(std::string_view bytes) {
+  std::size_t i = bom_size(bytes);
   while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) ++i;
-  if (bytes.compare(i, 5, "solid") != 0) return false;
-  // Some binary files also begin with "solid": trust the size when it matches.
-  if (bytes.size() >= 84) {
-    const std::uint32_t n = read_le32(bytes.data() + 80);
-    if (84 + 50ull * n == bytes.size()) return false;
-  }
-  return true;
+  if (bytes.size() - i < 5) return false;
+  std::string head(bytes.substr(i, 5));
+  for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return head == "solid";
 }
 
 Mesh parse_binary(std::string_view bytes, const std::string& name, ReadReport* report) {
@@ -67,8 +77,12 @@ Mesh parse_binary(std::string_view bytes, const std::string& name, ReadReport* r
   if (84 + 50ull * n > bytes.size())
     throw_input_error(name, 0, "truncated file: binary STL announces " + std::to_string(n) + " facets, file holds " +
                                    std::to_string((bytes.size() - 84) / 50));
+  require_memory(std::size_t{n} * (sizeof(Triangle) + 2 * sizeof(Vec3)), name, "the facets its header announces");
   MeshBuilder builder(name);
   builder.reserve(n / 2 + 3, n);
+  if (const std::size_t extra = bytes.size() - 84 - 50ull * n; extra > 0)
+    builder.warn(name + ": ignoring " + std::to_string(extra) + " bytes after the last of the " + std::to_string(n) +
+                 " facets");
   Welder welder(builder, 3ull * n);
   const char* p = bytes.data() + 84;
   for (std::uint32_t f = 0; f < n; ++f, p += 50) {
@@ -91,8 +105,11 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, ReadReport* re
   std::vector<Index> polygon;
   bool in_facet = false;
   bool ended = false;
+  std::string key;
   while (!in.at_end()) {
-    const std::string_view key = in.token_on_line();
+    const std::string_view token = in.token_on_line();
+    key.assign(token.substr(0, 16));
+    for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (key == "facet") {
       if (in_facet) in.fail("'facet' inside another facet");
       in_facet = true;
@@ -110,7 +127,7 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, ReadReport* re
     } else if (key == "endsolid") {
       ended = true;
     } else if (!key.empty() && key != "solid" && key != "outer" && key != "endloop") {
-      in.fail("unexpected token '" + std::string(key.substr(0, 40)) + "' in ascii STL");
+      in.fail("unexpected token '" + std::string(token.substr(0, 40)) + "' in ascii STL");
     }
     in.next_line();
   }
@@ -121,7 +138,8 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, ReadReport* re
 }  // namespace
 
 Mesh parse_stl(std::string_view bytes, const std::string& name, ReadReport* report) {
-  return looks_ascii(bytes) ? parse_ascii(bytes, name, report) : parse_binary(bytes, name, report);
+  if (fits_binary(bytes) || !starts_with_solid(bytes)) return parse_binary(bytes, name, report);
+  return parse_ascii(bytes.substr(bom_size(bytes)), name, report);
 }
 
 }  // namespace tpdm::detail

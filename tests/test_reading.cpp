@@ -1,10 +1,14 @@
 // Mesh input and output: every format, and every kind of bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <fstream>
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -150,7 +154,9 @@ TEST(Reading, PlyLittleEndianGivesWhatTheGeneralReaderGives) {
   const std::vector<Vec3> tri = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   expect_input_error(dir, "r.ply", ply_little_endian(tri, {{0, 1, 7}}), ": face 0: vertex index 7 out of range", "");
   expect_input_error(dir, "m.ply", ply_little_endian(tri, {{0, -1, 2}}), ": face 0: vertex index -1 out of range", "");
-  expect_input_error(dir, "n.ply", ply_little_endian(tri, {{0, 1, 2}}, std::nanf("")), ": non-finite value", "");
+  // A NaN in a property the metric does not read (here "quality") is not an error.
+  EXPECT_EQ(read_mesh(dir.write("n.ply", ply_little_endian(tri, {{0, 1, 2}}, std::nanf("")))).points, read_mesh(dir.write("n2.ply", ply_little_endian(tri, {{0, 1, 2}}))).points);
+  expect_input_error(dir, "x.ply", ply_little_endian({{0, 0, 0}, {1, std::nan(""), 0}, {0, 1, 0}}, {{0, 1, 2}}), ": non-finite value", "");
   expect_input_error(dir, "s.ply", ply_little_endian(tri, {{0, 1}}), ": face with 2 vertices", "");
   const std::string whole = ply_little_endian(tri, {{0, 1, 2}});
   expect_input_error(dir, "t.ply", whole.substr(0, whole.size() - 2), ": truncated file", "");
@@ -220,7 +226,9 @@ TEST(ReadingErrors, MissingFileAndUnknownFormat) {
     EXPECT_NE(std::string(e.what()).find("none.off: cannot open"), std::string::npos) << e.what();
   }
   expect_input_error(dir, "mesh.xyz", "0 0 0\n", ": unknown mesh format 'xyz'", "expected .off");
-  expect_input_error(dir, "noext", "OFF\n", ": unknown mesh format", "");
+  // Without a known extension the first bytes tell the format, or the error says so.
+  expect_input_error(dir, "noext", "hello\n", ": cannot tell the mesh format", "--format");
+  EXPECT_EQ(read_mesh(dir.write("mesh", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")).triangles.size(), 1u);
 }
 
 TEST(ReadingErrors, TruncatedFiles) {
@@ -252,7 +260,7 @@ TEST(ReadingErrors, NonNumericTokensAndNonFiniteCoordinates) {
                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 NaN 0\n0 1 0\n3 0 1 2\n",
                      ":11: non-finite", "");
-  expect_input_error(dir, "h.off", "OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n", ": vertex 1: coordinate out of range", "");
+  expect_input_error(dir, "h.off", "OFF\n3 1 0\n-1.7e308 0 0\n1.7e308 0 0\n0 1 0\n3 0 1 2\n", ": coordinates span more", "");
   expect_input_error(dir, "s.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 q\n",
                      ":5: expected a vertex coordinate", "");
 }
@@ -393,4 +401,211 @@ TEST(Reading, PairIsReadAsIfInTurn) {
   const std::string both = error_of(missing, bad);
   EXPECT_NE(both.find(missing), std::string::npos) << both;
   EXPECT_EQ(both.find(bad), std::string::npos) << both;
+}
+
+// The inputs other tools read (issue 19): byte-order marks, old Mac line
+// ends, OBJ continuations, upper-case STL, binary STL headers that start with
+// "solid" and trailing bytes, "end_header" in a PLY comment, triangle strips.
+TEST(Reading, WhatPeersAcceptIsAccepted) {
+  TempDir dir;
+  const Mesh square = [] {
+    Mesh m;
+    m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return m;
+  }();
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::string off = "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n";
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                          "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+                          "3 0 1 2\n3 0 2 3\n";
+  for (const auto& [name, text] : {std::pair{"a.off", off}, {"a.obj", obj}, {"a.ply", ply}}) {
+    expect_same(read_mesh(dir.write(name, bom + text)), square);  // BOM
+    std::string cr = text;
+    std::replace(cr.begin(), cr.end(), '\n', '\r');
+    expect_same(read_mesh(dir.write(std::string("cr_") + name, cr)), square);  // CR-only line ends
+    std::string crlf;
+    for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    expect_same(read_mesh(dir.write(std::string("crlf_") + name, crlf)), square);
+  }
+  // A CR-only file still counts its lines in errors.
+  expect_input_error(dir, "bad_cr.off", "OFF\r3 1 0\r0 0 0\r1 x 0\r0 1 0\r3 0 1 2\r", ":4: expected a vertex coordinate", "");
+  // OBJ: a backslash at the end of a line continues it.
+  expect_same(read_mesh(dir.write("c.obj", "v 0 0 \\\n 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 \\\r\n3\nf 1 3 4\n")), square);
+  // STL: upper-case keywords, a BOM.
+  const std::string stl = "SOLID sq\nFACET NORMAL 0 0 1\nOUTER LOOP\nVERTEX 0 0 0\nVERTEX 1 0 0\nVERTEX 1 1 0\nENDLOOP\n"
+                          "ENDFACET\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\n"
+                          "endfacet\nENDSOLID sq\n";
+  expect_same(read_mesh(dir.write("u.stl", stl)), square);
+  expect_same(read_mesh(dir.write("b.stl", bom + stl)), square);
+  // Binary STL whose header starts with "solid", with bytes after the last facet.
+  write_mesh(square, dir.file("bin.stl"));
+  std::string bin = test::read_bytes(dir.file("bin.stl"));
+  std::memcpy(bin.data(), "solid made by a CAD exporter", 28);
+  ReadReport report;
+  expect_same(read_mesh(dir.write("solid.stl", bin + "trailing"), &report), square);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("ignoring 8 bytes"), std::string::npos) << report.warnings[0];
+  // PLY: "end_header" in a comment does not end the header.
+  std::string commented = ply;
+  commented.insert(commented.find("element face"), "comment the end_header line comes later\n");
+  expect_same(read_mesh(dir.write("c.ply", commented)), square);
+}
+
+TEST(Reading, PlyTriangleStripsWithRestarts) {
+  TempDir dir;
+  // Strip 0 1 3 2 makes (0,1,3), (3,1,2) [odd: b a c]; -1 restarts; 4 5 6 alone.
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 7\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n";
+  const Mesh m = read_mesh(dir.write("s.ply", head + "9 0 1 3 2 -1 4 5 6 6\n"));
+  ASSERT_EQ(m.triangles.size(), 3u);
+  EXPECT_EQ(m.triangles[0], (Triangle{0, 1, 3}));
+  EXPECT_EQ(m.triangles[1], (Triangle{3, 1, 2}));
+  EXPECT_EQ(m.triangles[2], (Triangle{4, 5, 6}));
+  // The strip's orientation alternates, so its triangles all face the same way.
+  for (const Triangle& t : m.triangles) EXPECT_GT(area_vector(m, t)[2], 0) << t[0] << t[1] << t[2];
+  expect_input_error(dir, "r.ply", head + "4 0 1 2 9\n", ":17: strip 0: vertex index 9 out of range", "");
+  // Binary, little endian: the same triangles.
+  std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                    "property float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n";
+  for (float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 1.f, 1.f, 0.f, 0.f, 1.f, 0.f}) bin.append(reinterpret_cast<const char*>(&c), 4);
+  for (std::int32_t i : {4, 0, 1, 3, 2}) bin.append(reinterpret_cast<const char*>(&i), 4);
+  const Mesh b = read_mesh(dir.write("s2.ply", bin));
+  ASSERT_EQ(b.triangles.size(), 2u);
+  EXPECT_EQ(b.triangles[1], (Triangle{3, 1, 2}));
+}
+
+TEST(Reading, PlyNaNInAPropertyTheMetricDoesNotReadIsAccepted) {
+  TempDir dir;
+  for (const std::string format : {"ascii", "binary_little_endian"}) {
+    std::string s = "ply\nformat " + format + " 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                    "property float nx\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    const float v[3][4] = {{0, 0, 0, NAN}, {1, 0, 0, INFINITY}, {0, 1, 0, 0}};
+    if (format == "ascii") {
+      s += "0 0 0 nan\n1 0 0 inf\n0 1 0 0\n3 0 1 2\n";
+    } else {
+      for (const auto& row : v) s.append(reinterpret_cast<const char*>(row), 16);
+      s += '\x03';
+      for (std::int32_t i : {0, 1, 2}) s.append(reinterpret_cast<const char*>(&i), 4);
+    }
+    const Mesh m = read_mesh(dir.write(format + ".ply", s));
+    EXPECT_EQ(m.triangles.size(), 1u) << format;
+    EXPECT_EQ(m.points[1], Vec3(1, 0, 0)) << format;
+  }
+}
+
+TEST(Reading, LargePolygonsMakeNoHub) {
+  // A convex n-gon: n - 2 triangles that tile it (their areas add up to its
+  // area, all facing the same way), no vertex with more than ~2 log2(n) edges.
+  for (const int n : {5, 8, 9, 100, 4097}) {
+    std::string off = "OFF\n" + std::to_string(n) + " 1 0\n";
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n;
+      off += std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+    }
+    off += std::to_string(n);
+    for (int i = 0; i < n; ++i) off += " " + std::to_string(i);
+    const Mesh m = parse_mesh(off + "\n", MeshFormat::off, "gon.off");
+    ASSERT_EQ(m.triangles.size(), static_cast<std::size_t>(n - 2)) << n;
+    double area = 0, polygon = 0;
+    std::vector<std::set<Index>> ring(n);
+    for (const Triangle& t : m.triangles) {
+      const Vec3 a = area_vector(m, t);
+      EXPECT_GT(a[2], 0) << n;
+      area += 0.5 * a.norm();
+      for (int k = 0; k < 3; ++k) ring[t[k]].insert({t[(k + 1) % 3], t[(k + 2) % 3]});
+    }
+    std::size_t most = 0;
+    for (const auto& r : ring) most = std::max(most, r.size());
+    for (int i = 0; i < n; ++i) polygon += 0.5 * m.points[i].cross(m.points[(i + 1) % n])[2];
+    EXPECT_NEAR(area, polygon, 1e-9 * polygon) << n;
+    if (n > 8) EXPECT_LE(most, 2 * static_cast<std::size_t>(std::ceil(std::log2(n))) + 2) << n;
+    else EXPECT_EQ(m.triangles[1], (Triangle{0, 2, 3})) << "small polygons keep the fan";
+  }
+}
+
+TEST(Reading, FormatFromTheFirstBytes) {
+  TempDir dir;
+  Mesh m = test::tetrahedron();
+  for (const auto& [ext, binary] : {std::pair{"off", false}, {"obj", false}, {"ply", true}, {"ply", false},
+                                    {"stl", true}, {"stl", false}}) {
+    const std::string named = dir.file(std::string("t.") + ext);
+    write_mesh(m, named, WriteOptions{binary});
+    const std::string bare = dir.write(std::string("bare_") + ext + (binary ? "b" : "a"), test::read_bytes(named));
+    const Mesh a = read_mesh(named), b = read_mesh(bare);
+    expect_same(a, b);
+    ReadOptions forced;
+    forced.format = format_from_path(named);
+    expect_same(read_mesh(bare, nullptr, forced), a);
+  }
+  EXPECT_EQ(parse_format_name("PLY"), MeshFormat::ply);
+  EXPECT_FALSE(parse_format_name("xyz"));
+}
+
+TEST(ReadingErrors, StreamsStopAtTheLimit) {
+  // A pipe (or a link to /dev/zero) is read through, and refused past the limit.
+  TempDir dir;
+  const std::string fifo = dir.file("big.off");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::signal(SIGPIPE, SIG_IGN);  // the writer gets EPIPE once the reader gives up
+  std::thread writer([&] {
+    std::FILE* f = std::fopen(fifo.c_str(), "wb");
+    if (!f) return;
+    const std::string chunk(1 << 16, ' ');
+    for (int i = 0; i < 64; ++i)
+      if (std::fwrite(chunk.data(), 1, chunk.size(), f) != chunk.size()) break;  // the reader stops early
+    std::fclose(f);
+  });
+  ReadOptions o;
+  o.stream_limit = 1 << 20;
+  try {
+    read_mesh(fifo, nullptr, o);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::bad_input);
+    EXPECT_NE(std::string(e.what()).find("larger than the limit of 1048576 bytes"), std::string::npos) << e.what();
+  }
+  writer.join();
+  std::filesystem::create_symlink("/dev/zero", dir.file("zero.off"));
+  try {
+    read_mesh(dir.file("zero.off"), nullptr, o);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than the limit"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReadingErrors, HeaderCountsBeyondTheMemoryAreRefusedBeforeAllocating) {
+  // A sparse file as large as its header says (nothing is written or read):
+  // 2^32 - 1 facets of a binary STL need about 300 GB.
+  TempDir dir;
+  const std::string path = dir.file("huge.stl");
+  std::string head(84, '\0');
+  const std::uint32_t n = 0xFFFFFFFFu;
+  std::memcpy(head.data() + 80, &n, 4);
+  {
+    std::ofstream(path, std::ios::binary) << head;
+  }
+  std::filesystem::resize_file(path, 84 + 50ull * n);
+  try {
+    read_mesh(path);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::insufficient_memory) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not enough memory"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Reading, DegeneracyIsScaleFree) {
+  for (const double scale : {1e-300, 1e-100, 1.0, 1e100, 1e300}) {
+    Mesh m;
+    m.points = {{0, 0, 0}, {scale, 0, 0}, {0, scale, 0}, {2 * scale, 1e-14 * scale, 0}};
+    EXPECT_FALSE(is_degenerate(m, {0, 1, 2})) << scale;
+    EXPECT_TRUE(is_degenerate(m, {0, 1, 3})) << scale;  // a sliver at any scale
+  }
+  Mesh far;
+  far.points = {{-1.5e308, 0, 0}, {1.5e308, 0, 0}, {0, 1e308, 0}};
+  EXPECT_FALSE(is_degenerate(far, {0, 1, 2}));
 }

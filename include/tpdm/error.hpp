@@ -13,6 +13,8 @@ enum class ErrorCode : int {
   usage = 2,      // bad command line or bad option value
   bad_input = 3,  // a mesh file that cannot be read or used
   output = 4,     // an output file that cannot be written
+  // 5 is the command's "calibration target not reached"
+  insufficient_memory = 6,  // the input needs more memory than the machine has (known before the work)
 };
 
 class Error : public std::runtime_error {

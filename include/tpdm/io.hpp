@@ -2,6 +2,7 @@
 // endian) and STL (ascii and binary). Polygons are fan-triangulated.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,11 +21,24 @@ struct ReadReport {
   std::vector<std::string> warnings;    // one line each, ready to print
 };
 
-// The format is chosen by the file extension (case-insensitive). Throws
-// tpdm::Error (bad_input) with "FILE[:LINE]: message" on any problem: missing
-// file, unknown format, truncated data, bad token, NaN/inf coordinate, face
-// index out of range, face with fewer than 3 vertices, empty mesh.
-Mesh read_mesh(const std::string& path, ReadReport* report = nullptr);
+struct ReadOptions {
+  // The format; when empty, from the extension, else from the first bytes
+  // (standard input, or a file without a known extension).
+  std::optional<MeshFormat> format;
+  // Pipes, devices and standard input are read through, and refused past
+  // this many bytes (a link to /dev/zero would never end). Regular files
+  // are mapped in memory whatever their size.
+  std::size_t stream_limit = std::size_t{4} << 30;
+};
+
+// Reads a mesh file; "-" is standard input. Throws tpdm::Error (bad_input)
+// with "FILE[:LINE]: message" on any problem: missing file, unknown format,
+// truncated data, bad token, NaN/inf coordinate, face index out of range,
+// face with fewer than 3 vertices, empty mesh; (insufficient_memory) when
+// the counts of its header need more memory than is available.
+// Polygons of up to 8 vertices are fan-triangulated, larger ones by
+// recursive ear cutting (no vertex of high valence is made).
+Mesh read_mesh(const std::string& path, ReadReport* report = nullptr, const ReadOptions& options = {});
 
 // Two files read at once, one thread each (a comparison's reference and
 // distorted mesh; in turn with one thread, run_both). Errors come as if they
@@ -33,14 +47,18 @@ struct MeshPair {
   Mesh first, second;
   ReadReport first_report, second_report;
 };
-MeshPair read_mesh_pair(const std::string& first, const std::string& second);
+MeshPair read_mesh_pair(const std::string& first, const std::string& second, const ReadOptions& options = {});
 
 // Parses a file already in memory; `name` is used in messages.
 Mesh parse_mesh(std::string_view bytes, MeshFormat format, const std::string& name,
                 ReadReport* report = nullptr);
 
-// Format from the extension of `path`; throws bad_input when unknown.
+// Format from the extension of `path` (case-insensitive); throws bad_input when unknown.
 MeshFormat format_from_path(const std::string& path);
+std::optional<MeshFormat> format_from_extension(const std::string& path);
+// "off", "obj", "ply", "stl" (any case); empty for anything else.
+std::optional<MeshFormat> parse_format_name(std::string_view name);
+const char* format_name(MeshFormat format);
 
 struct WriteOptions {
   bool binary = true;  // PLY and STL: binary (little endian) or ascii

@@ -48,7 +48,9 @@ double box_diagonal(const Mesh& mesh, BoxKind kind = BoxKind::principal);
 std::vector<std::uint8_t> referenced_vertices(const Mesh& mesh);
 
 // A triangle with a repeated vertex, or whose area is below 1e-12 times its
-// longest edge squared: it has no normal, hence no dihedral angle.
+// longest edge squared: it has no normal, hence no dihedral angle. Scale-free:
+// the same answer for the triangle scaled by any factor that keeps its
+// coordinates finite.
 bool is_degenerate(const Mesh& mesh, const Triangle& t);
 
 // Removes the degenerate triangles (vertices stay, so indices keep their
