@@ -50,11 +50,17 @@ std::size_t half_edges_from(const Mesh& mesh, const Adjacency& adj, Index v, std
       if (prev > v) out[n++] = {prev, f, false};      // prev -> v
     }
   }
+  const auto before = [](const HalfEdge& p, const HalfEdge& q) {
+    return p.other < q.other || (p.other == q.other && p.face < q.face);
+  };
+  if (n > 32) {  // a vertex of high valence: n log n (both sorts are stable: the same order)
+    std::stable_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(n), before);
+    return n;
+  }
   for (std::size_t i = 1; i < n; ++i) {  // insertion sort: a handful of entries
     const HalfEdge x = out[i];
     std::size_t j = i;
-    for (; j > 0 && (out[j - 1].other > x.other || (out[j - 1].other == x.other && out[j - 1].face > x.face)); --j)
-      out[j] = out[j - 1];
+    for (; j > 0 && before(x, out[j - 1]); --j) out[j] = out[j - 1];
     out[j] = x;
   }
   return n;

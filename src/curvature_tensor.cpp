@@ -263,9 +263,24 @@ BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const Bal
   // The exit parameter of edge y-z (y inside, z outside): y's crossing edges
   // lie together from first_crossing[y]; each edge leaves the ball once.
   const BallWorkspace::Crossing* const crossing = ws.crossing.data();
+  // A ring is sorted by neighbour (adjacency.hpp), so y's crossing edges are
+  // sorted by their outside end: past a few, a binary search (a vertex of
+  // high valence would otherwise make each lookup linear in its valence).
   auto exit_of = [&](Index y, Index z) {
-    for (std::size_t j = ws.first_crossing[y]; j < crossing_count && crossing[j].inside == y; ++j)
+    std::size_t j = ws.first_crossing[y];
+    const std::size_t scan_end = std::min(crossing_count, j + 16);
+    for (; j < scan_end && crossing[j].inside == y; ++j)
       if (crossing[j].outside == z) return exit[j];
+    if (j == scan_end && j < crossing_count && crossing[j].inside == y) {
+      // Keys (outside end, or "after" once past y's run) do not decrease from j on.
+      std::size_t lo = j, hi = crossing_count;
+      while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (crossing[mid].inside == y && crossing[mid].outside < z) lo = mid + 1;
+        else hi = mid;
+      }
+      if (lo < crossing_count && crossing[lo].inside == y && crossing[lo].outside == z) return exit[lo];
+    }
     return exit_parameter(exit_terms(points[y], points[z], c, r2));  // not reached on a mesh: the same number
   };
   // The triangles found around irregular vertices first (the order of the

@@ -30,24 +30,36 @@ double axial_circular_std(double sum_cos2, double sum_sin2, std::size_t n) {
 std::vector<double> cotangent_weights(const Mesh& mesh, const Adjacency& adj) {
   const std::size_t ne = adj.edge_count();
   std::vector<double> w(ne, 0.0);
+  // cot of the angle at c opposite edge a-b in triangle f, halved; 0 when f is none.
+  auto half_cot = [&](Index f, Index a, Index b) {
+    const Triangle& t = mesh.triangles[f];
+    Index c = a;
+    for (Index x : t)
+      if (x != a && x != b) c = x;
+    const Vec3 u = mesh.points[a] - mesh.points[c];
+    const Vec3 v = mesh.points[b] - mesh.points[c];
+    const double cross = u.cross(v).norm();
+    return cross > 0 ? 0.5 * u.dot(v) / cross : 0.0;
+  };
 #pragma omp parallel for schedule(static)
   for (std::size_t e = 0; e < ne; ++e) {
     const auto [a, b] = adj.edge_vertices[e];
     double sum = 0;
-    // Triangles around a that also hold b (1 or 2 usually, more if non-manifold).
-    for (Index f : adj.faces(a)) {
-      const Triangle& t = mesh.triangles[f];
-      Index c = a;
-      bool has_b = false;
-      for (Index x : t) {
-        if (x == b) has_b = true;
-        else if (x != a) c = x;
+    const EdgeKind kind = adj.edge_kind[e];
+    if (kind == EdgeKind::interior || kind == EdgeKind::border) {
+      // Its (one or two) triangles are known: no scan of a vertex's
+      // triangles, which is quadratic around a vertex of high valence.
+      for (Index f : adj.edge_faces[e])
+        if (f != kNoFace) sum += half_cot(f, a, b);
+    } else {
+      // Non-manifold or inconsistent: the triangles of the end with fewer
+      // that hold the other end (in triangle order, as from either end).
+      const bool from_a = adj.faces(a).size() <= adj.faces(b).size();
+      const Index from = from_a ? a : b, other = from_a ? b : a;
+      for (Index f : adj.faces(from)) {
+        const Triangle& t = mesh.triangles[f];
+        if (t[0] == other || t[1] == other || t[2] == other) sum += half_cot(f, a, b);
       }
-      if (!has_b) continue;
-      const Vec3 u = mesh.points[a] - mesh.points[c];
-      const Vec3 v = mesh.points[b] - mesh.points[c];
-      const double cross = u.cross(v).norm();
-      if (cross > 0) sum += 0.5 * u.dot(v) / cross;
     }
     w[e] = std::max(sum, 0.0);
   }

@@ -184,6 +184,27 @@ TEST(Adjacency, IsItsDefinitionWhateverTheThreadCount) {
   expect_connectivity(build_adjacency(torus), direct_connectivity(torus), "torus");
 }
 
+TEST(Adjacency, RingsAreSortedAndAHubCostsNLogN) {
+  // A fan of 50,000 triangles around vertex 0, given in shuffled order: the
+  // hub's half-edges are sorted (not insertion-sorted), its ring is in
+  // increasing order, as every ring is (the ball walk's lookups rely on it).
+  Mesh m;
+  const Index n = 50000;
+  m.points.emplace_back(0, 0, 0);
+  for (Index i = 0; i < n; ++i) m.points.emplace_back(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0);
+  for (Index i = 0; i < n; ++i) m.triangles.push_back({0, 1 + i, 1 + (i + 1) % n});
+  std::shuffle(m.triangles.begin(), m.triangles.end(), std::mt19937(3));
+  const Adjacency adj = build_adjacency(m);
+  EXPECT_EQ(adj.neighbours(0).size(), n);
+  for (Index v = 0; v <= n; ++v) {
+    const auto ring = adj.neighbours(v);
+    ASSERT_TRUE(std::is_sorted(ring.begin(), ring.end())) << v;
+    ASSERT_EQ(std::adjacent_find(ring.begin(), ring.end()), ring.end()) << v;
+  }
+  EXPECT_EQ(count_edges(adj).interior, std::size_t{n});  // the spokes; the rim is border
+  EXPECT_EQ(count_edges(adj).border, std::size_t{n});
+}
+
 TEST(Adjacency, VertexAreasFromTheConnectivityAreTheScatteredOnes) {
   // Per vertex in parallel from its triangles: vertex_areas(mesh)'s bits,
   // with an unreferenced vertex (zero) and a border.

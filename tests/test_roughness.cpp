@@ -114,6 +114,45 @@ TEST(Roughness, CotangentWeightsOfAnEquilateralPatch) {
   }
 }
 
+TEST(Roughness, CotangentWeightsAreTheirDefinitionOnDefectiveMeshes) {
+  // Over every triangle that holds both ends, in triangle order: the same
+  // bits, with a fin (non-manifold edge), a flipped triangle and a fan hub.
+  Mesh m = test::icosphere(1.0, 2);
+  const Index fin = static_cast<Index>(m.points.size());
+  m.points.emplace_back(0.2, 0.3, 1.5);
+  const Triangle t0 = m.triangles[0];
+  m.triangles.push_back({t0[0], t0[1], fin});
+  std::swap(m.triangles[5][0], m.triangles[5][1]);
+  const Index hub = static_cast<Index>(m.points.size());
+  m.points.emplace_back(3, 0, 0);
+  for (Index i = 0; i < 300; ++i) {
+    m.points.emplace_back(3 + std::cos(i / 47.0), std::sin(i / 47.0), 0.1 * i);
+    if (i > 0) m.triangles.push_back({hub, hub + i, hub + i + 1});
+  }
+  const Adjacency adj = build_adjacency(m);
+  const std::vector<double> w = cotangent_weights(m, adj);
+  for (std::size_t e = 0; e < adj.edge_count(); ++e) {
+    const auto [a, b] = adj.edge_vertices[e];
+    double sum = 0;
+    for (const Triangle& t : m.triangles) {
+      Index c = a;
+      bool has_a = false, has_b = false;
+      for (Index x : t) {
+        has_a |= x == a;
+        has_b |= x == b;
+        if (x != a && x != b) c = x;
+      }
+      if (!has_a || !has_b) continue;
+      const Vec3 u = m.points[a] - m.points[c], v = m.points[b] - m.points[c];
+      const double cross = u.cross(v).norm();
+      if (cross > 0) sum += 0.5 * u.dot(v) / cross;
+    }
+    EXPECT_EQ(w[e], std::max(sum, 0.0)) << "edge " << a << "-" << b;
+  }
+  EXPECT_GT(count_edges(adj).non_manifold, 0u);
+  EXPECT_GT(count_edges(adj).inconsistent, 0u);
+}
+
 TEST(Roughness, SphereIsSmoothAndIsotropic) {
   const Mesh m = test::icosphere(1.0, 4);
   const Adjacency adj = build_adjacency(m);

@@ -29,7 +29,7 @@ struct Adjacency {
   FirstTouchVector<EdgeKind> edge_kind;
 
   // Vertex v's neighbours are ring_vertex[ring_offset[v] .. ring_offset[v+1]),
-  // joined by the edges ring_edge[...] (same positions).
+  // in increasing order, joined by the edges ring_edge[...] (same positions).
   FirstTouchVector<Index> ring_offset, ring_vertex, ring_edge;
 
   // Triangles around vertex v: face_offset[v] .. face_offset[v+1] in face_index.
