@@ -46,7 +46,7 @@ nlohmann::json mesh_json(const std::string& path, const Mesh& m) {
   return {{"file", path}, {"vertices", m.vertex_count()}, {"faces", m.triangle_count()}};
 }
 
-nlohmann::json options_json(const Options& o) {
+nlohmann::json options_json(const CompareOptions& o) {
   return {{"radius_ratio", o.radius_ratio},
           {"box", o.box == BoxKind::principal ? "principal" : "axis_aligned"},
           {"compensate_borders", o.compensate_borders},
@@ -155,10 +155,10 @@ int run_compare(const CompareArgs& a, const Common& common) {
     }
     return 0;
   }
-  Result r;
+  CompareResult r;
   {
     ProgressLine progress(common);
-    Options o = a.options;
+    CompareOptions o = a.options;
     o.progress = progress.callback();
     r = compare(ref.mesh, dist.mesh, o);
   }
@@ -244,8 +244,8 @@ int run_demo(const DemoArgs& a, const Common& common) {
   const Mesh smooth = add_noise(ref.mesh, noise);
   noise.region = Region::rough;
   const Mesh rough = add_noise(ref.mesh, noise);
-  const Result rs = compare(ref.mesh, smooth);
-  const Result rr = compare(ref.mesh, rough);
+  const CompareResult rs = compare(ref.mesh, smooth);
+  const CompareResult rr = compare(ref.mesh, rough);
   auto rms = [&](const Mesh& m) { return rms_displacement(ref.mesh, m); };
   if (!a.out_dir.empty()) {
     std::filesystem::create_directories(a.out_dir);

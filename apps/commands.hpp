@@ -24,13 +24,13 @@ struct CompareArgs {
   bool json = false;
   std::string map;
   std::vector<double> map_range;  // empty or {lo, hi}
-  Options options;
+  CompareOptions options;
 };
 
 struct CurvatureArgs {
   std::string mesh;
   std::string csv;  // empty: standard output
-  Options options;  // radius ratio, box and border compensation are used
+  CompareOptions options;  // radius ratio, box and border compensation are used
 };
 
 struct DemoArgs {
@@ -86,7 +86,7 @@ struct EvalArgs {
   Overall overall = Overall::pooled;
   std::string csv;
   bool json = false;
-  Options options;
+  CompareOptions options;
   SamplingOptions sampling;
 };
 

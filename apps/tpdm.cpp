@@ -21,7 +21,7 @@ void add_common_options(CLI::App* cmd, app::Common& common) {
   cmd->add_flag("--quiet,-q", common.quiet, "no warnings or progress on stderr");
 }
 
-void add_curvature_options(CLI::App* cmd, Options& o) {
+void add_curvature_options(CLI::App* cmd, CompareOptions& o) {
   cmd->add_option("--radius-ratio", o.radius_ratio, "curvature ball radius / reference bbox diagonal (Sec. 3.2)")
       ->capture_default_str();
   cmd->add_flag_callback(
@@ -32,7 +32,7 @@ void add_curvature_options(CLI::App* cmd, Options& o) {
       "plain eq. 1 at borders (default: compensate the strip that has no dihedral angle)");
 }
 
-void add_metric_options(CLI::App* cmd, Options& o) {
+void add_metric_options(CLI::App* cmd, CompareOptions& o) {
   add_curvature_options(cmd, o);
   cmd->add_option("--epsilon-ratio", o.epsilon_ratio, "eps of eq. 3 and 5 / mean curvature of the reference")
       ->capture_default_str();

@@ -98,7 +98,7 @@ json compare_files(const std::string& ref_path, const std::string& dist_path, co
     ref = std::move(pair.first);
     dist = std::move(pair.second);
   });
-  Result r;
+  CompareResult r;
   j["compare"] = timed([&] { r = compare(ref, dist); });
   j["write_map"] = timed([&] { write_distance_map(ref, r.ltpdm, 0, r.ltpdm_max, map_path); });
   j["end_to_end"] = since(start);
@@ -267,13 +267,13 @@ int main(int argc, char** argv) {
       NoiseOptions noise;
       noise.amplitude = 0.0002;
       const Mesh dist = add_noise(ref, noise);
-      Options o;
+      CompareOptions o;
       o.radius_ratio = ratio_for(ref, 90);
       CurvatureField f;
       Adjacency adj;
       const double sa = timed([&] { adj = build_adjacency(ref); });
       const double sc = min_timed(repeats, [&] { f = curvature_tensors(ref, adj, o.radius_ratio * box_diagonal(ref)); });
-      Result r;
+      CompareResult r;
       const double st = timed([&] { r = compare(ref, dist, o); });
       const double nv = static_cast<double>(ref.points.size());
       std::printf("%10zu %8.1f %10.5f %12.3f %12.3f %12.3f\n", ref.points.size(), r.mean_ball_vertices, o.radius_ratio,
@@ -301,9 +301,9 @@ int main(int argc, char** argv) {
       many = std::min(many, timed([&] { curvature_tensors(ref, adj, radius); }));
     }
     set_thread_count(1);
-    const Result r1 = compare(ref, dist);
+    const CompareResult r1 = compare(ref, dist);
     set_thread_count(threads);
-    const Result rn = compare(ref, dist);
+    const CompareResult rn = compare(ref, dist);
     const bool same = r1.tpdm == rn.tpdm && r1.ltpdm == rn.ltpdm;
     std::printf("\ncurvature stage, %zu vertices: 1 thread %.3f s, %d threads %.3f s, speed-up %.2fx; "
                 "TPDM %s (%.17g)\n",

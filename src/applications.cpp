@@ -16,7 +16,7 @@ QuantizationStudy quantization_study(const Mesh& mesh, const QuantizationOptions
   QuantizationStudy study;
   for (int q = o.min_bits; q <= o.max_bits; ++q) {
     const Mesh quantized = quantize(mesh, q, o.grid);
-    const Result r = compare(mesh, quantized, o.metric);
+    const CompareResult r = compare(mesh, quantized, o.metric);
     QuantizationRow row;
     row.bits = q;
     row.tpdm = r.tpdm;
@@ -55,7 +55,7 @@ CalibrationResult calibrate(const Mesh& reference, const CalibrationOptions& o) 
       case CalibratedDistortion::simplify: step.ratio = -s; break;
     }
     Mesh m = apply(reference, step);
-    const Result r = compare(reference, m, o.metric);
+    const CompareResult r = compare(reference, m, o.metric);
     ++best.evaluations;
     const double gap = std::abs(r.score - o.target_score);
     if (gap < best_gap) {

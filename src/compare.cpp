@@ -41,7 +41,7 @@ std::string edge_warning(const char* which, const Adjacency& adj) {
 
 }  // namespace
 
-void validate(const Options& o) {
+void validate(const CompareOptions& o) {
   require(std::isfinite(o.radius_ratio) && o.radius_ratio > 0, "radius ratio must be > 0");
   require(std::isfinite(o.epsilon_ratio) && o.epsilon_ratio >= 0, "epsilon ratio must be >= 0");
   require(std::isfinite(o.anisotropy_threshold), "anisotropy threshold must be finite");
@@ -92,17 +92,17 @@ SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t
 
 // `seconds`: the stages already timed (the reference's, the connectivity,
 // the matching when `matches` holds it already).
-Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
+CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
                          Clock::time_point start, SurfacePoints matches);
 
-void report(const Options& o, const char* name, int index) {
+void report(const CompareOptions& o, const char* name, int index) {
   if (o.progress) o.progress(name, index, kStages);
 }
 
 }  // namespace
 
-PreparedReference::PreparedReference(const Mesh& reference, const Options& options) : options(options) {
+PreparedReference::PreparedReference(const Mesh& reference, const CompareOptions& options) : options(options) {
   validate(options);
   source_ = &cleaned(reference, cleaned_, "reference", warnings);
   if (source_->triangles.empty()) throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
@@ -113,7 +113,7 @@ PreparedReference::PreparedReference(const Mesh& reference, const Options& optio
   finish();
 }
 
-PreparedReference::PreparedReference(const Mesh& clean_reference, Adjacency adjacency_in, const Options& options)
+PreparedReference::PreparedReference(const Mesh& clean_reference, Adjacency adjacency_in, const CompareOptions& options)
     : options(options), adjacency(std::move(adjacency_in)), source_(&clean_reference) {
   validate(options);
   finish();
@@ -122,7 +122,7 @@ PreparedReference::PreparedReference(const Mesh& clean_reference, Adjacency adja
 // Everything of the reference after its connectivity.
 void PreparedReference::finish() {
   const Mesh& reference = *source_;
-  const Options& o = options;
+  const CompareOptions& o = options;
   if (auto w = edge_warning("reference", adjacency); !w.empty()) warnings.push_back(w);
   used = referenced_vertices(reference);
 
@@ -173,7 +173,7 @@ void PreparedReference::finish() {
   vertex_area = vertex_areas(reference, adjacency);
 }
 
-Result compare(const PreparedReference& prepared, const Mesh& distorted) {
+CompareResult compare(const PreparedReference& prepared, const Mesh& distorted) {
   const auto start = Clock::now();
   std::vector<std::string> cleaning;
   Mesh copy;
@@ -189,7 +189,7 @@ Result compare(const PreparedReference& prepared, const Mesh& distorted) {
   return compare_distorted(prepared, dist, adj, cleaning, seconds, start, {});
 }
 
-Result compare(const Mesh& reference_in, const Mesh& distorted_in, const Options& o) {
+CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const CompareOptions& o) {
   validate(o);
   const auto start = Clock::now();
   std::vector<std::string> cleaning;
@@ -238,12 +238,12 @@ SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t
 }
 
 // The distorted mesh's side, with its connectivity; `matches` empty: not made yet.
-Result compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
+CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
                          Clock::time_point start, SurfacePoints matches) {
   const Mesh& reference = prepared.mesh();
-  const Options& o = prepared.options;
-  Result res;
+  const CompareOptions& o = prepared.options;
+  CompareResult res;
   res.warnings = cleaning;
   res.warnings.insert(res.warnings.end(), prepared.warnings.begin(), prepared.warnings.end());
   if (auto w = alignment_warning(reference, distorted); !w.empty()) res.warnings.push_back(w);

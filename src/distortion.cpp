@@ -32,7 +32,7 @@ std::vector<double> vertex_roughness(const Mesh& mesh, double radius_ratio, int 
   const Adjacency adj = build_adjacency(mesh);
   const CurvatureField field = curvature_tensors(mesh, adj, radius_ratio * box_diagonal(mesh));
   RoughnessOptions ro;
-  ro.epsilon = Options{}.epsilon_ratio * average_mean_curvature(field, referenced_vertices(mesh));
+  ro.epsilon = CompareOptions{}.epsilon_ratio * average_mean_curvature(field, referenced_vertices(mesh));
   const std::vector<double> w = roughness_weights(mesh, adj, field, ro).weight();
   std::vector<double> r(w.size());
   for (std::size_t v = 0; v < w.size(); ++v) r[v] = 1.0 - w[v];

@@ -167,7 +167,7 @@ std::vector<EvaluatedRow> evaluate_manifest(const std::vector<ManifestRow>& rows
 }
 
 CorrelationTable correlation_table(const std::vector<EvaluatedRow>& rows, const std::vector<MetricKind>& metrics,
-                                   FitMode fit, Overall overall, const Options& mo) {
+                                   FitMode fit, Overall overall, const CompareOptions& mo) {
   CorrelationTable t;
   t.metrics = metrics;
   std::vector<const EvaluatedRow*> good;

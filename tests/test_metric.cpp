@@ -129,7 +129,7 @@ TEST(Metric, LocalDistancesInBlocksAreEquationTwoVertexByVertex) {
 }
 
 TEST(Metric, MeshAgainstItselfIsExactlyZero) {
-  const Result r = compare(bimba(), bimba());
+  const CompareResult r = compare(bimba(), bimba());
   EXPECT_EQ(r.tpdm, 0.0);
   EXPECT_EQ(r.ltpdm_max, 0.0);
   EXPECT_NEAR(r.score, normal_cdf(-1.14), 1e-15);
@@ -189,7 +189,7 @@ TEST(Metric, RetriangulatedCopyScoresFarBelowNoise) {
   NoiseOptions o;
   o.amplitude = 0.0005;
   const Mesh rough = add_noise(ref, o);
-  Options opt;
+  CompareOptions opt;
   opt.radius_ratio = 0.02;  // a ball of a few dozen vertices, as the curvature tests use
   const double remeshed = compare(ref, retriangulated, opt).tpdm;
   const double noise = compare(ref, rough, opt).tpdm;
@@ -200,9 +200,9 @@ TEST(Metric, ResultDoesNotDependOnTheThreadCount) {
   const Mesh& ref = bimba();
   const Mesh dist = noisy(ref, 0.003);
   set_thread_count(1);
-  const Result one = compare(ref, dist);
+  const CompareResult one = compare(ref, dist);
   set_thread_count(2);
-  const Result two = compare(ref, dist);
+  const CompareResult two = compare(ref, dist);
   set_thread_count(0);
   EXPECT_EQ(one.tpdm, two.tpdm);
   EXPECT_EQ(one.ltpdm, two.ltpdm);
@@ -221,11 +221,11 @@ TEST(Metric, TouchingComponentIsRepairedByTheSelfComparison) {
   both.points.insert(both.points.end(), b.points.begin(), b.points.end());
   for (const Triangle& t : b.triangles) both.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 
-  Options no_fix;
+  CompareOptions no_fix;
   no_fix.fix_components = false;
-  const Result raw = compare(both, both, no_fix);
+  const CompareResult raw = compare(both, both, no_fix);
   EXPECT_GT(raw.ltpdm[offset + touch], 0.0);
-  const Result fixed = compare(both, both);
+  const CompareResult fixed = compare(both, both);
   EXPECT_EQ(fixed.misprojected, 1u);
   EXPECT_EQ(fixed.tpdm, 0.0);
 }
@@ -234,7 +234,7 @@ TEST(Metric, DegenerateTrianglesMadeInMemoryAreIgnoredWithAWarning) {
   // Coarse quantization collapses triangles; compare() drops them as read_mesh does.
   Mesh collapsed = bimba();
   collapsed.points[collapsed.triangles[0][1]] = collapsed.points[collapsed.triangles[0][0]];
-  const Result r = compare(bimba(), collapsed);
+  const CompareResult r = compare(bimba(), collapsed);
   EXPECT_TRUE(std::isfinite(r.tpdm));
   EXPECT_GT(r.tpdm, 0.0);
   ASSERT_FALSE(r.warnings.empty());
@@ -260,13 +260,13 @@ TEST(Metric, WarnsWhenTheMeshesAreNotAligned) {
 }
 
 TEST(Metric, RejectsInvalidOptions) {
-  Options o;
+  CompareOptions o;
   o.radius_ratio = 0;
   EXPECT_THROW(compare(bimba(), bimba(), o), Error);
-  o = Options{};
+  o = CompareOptions{};
   o.low_percentile = 99;
   EXPECT_THROW(validate(o), Error);
-  o = Options{};
+  o = CompareOptions{};
   o.weight_min = 2;
   EXPECT_THROW(validate(o), Error);
 }
@@ -293,7 +293,7 @@ TEST(Metric, PreparedReferenceGivesTheSameBitsAsCompare) {
   const Mesh& b = bimba();
   const Mesh teapot = read_mesh(TPDM_TEST_DATA "/teapot.off");  // 3 components: the self-comparison runs
   for (const Mesh* ref : {&b, &teapot}) {
-    Options o;
+    CompareOptions o;
     o.radius_ratio = 0.01;
     const PreparedReference prepared(*ref, o);
     for (std::uint64_t seed : {1, 2, 3}) {
@@ -301,8 +301,8 @@ TEST(Metric, PreparedReferenceGivesTheSameBitsAsCompare) {
       n.amplitude = 0.0005 * static_cast<double>(seed);
       n.seed = seed;
       const Mesh dist = add_noise(*ref, n);
-      const Result direct = compare(*ref, dist, o);
-      const Result reused = compare(prepared, dist);
+      const CompareResult direct = compare(*ref, dist, o);
+      const CompareResult reused = compare(prepared, dist);
       EXPECT_EQ(reused.tpdm, direct.tpdm);
       EXPECT_EQ(reused.ltpdm, direct.ltpdm);
       EXPECT_EQ(reused.misprojected, direct.misprojected);
@@ -325,10 +325,10 @@ TEST(Metric, SharedConnectivityGivesTheBitsOfItsOwn) {
   dist_extra.points.push_back(dist.points[0]);
   ASSERT_TRUE(same_connectivity(b, dist));
   ASSERT_FALSE(same_connectivity(b, dist_extra));
-  Options o;
+  CompareOptions o;
   o.radius_ratio = 0.01;
-  const Result shared = compare(b, dist, o);
-  const Result own = compare(b, dist_extra, o);
+  const CompareResult shared = compare(b, dist, o);
+  const CompareResult own = compare(b, dist_extra, o);
   EXPECT_EQ(shared.tpdm, own.tpdm);
   EXPECT_EQ(shared.ltpdm, own.ltpdm);
   EXPECT_GT(shared.tpdm, 0.0);

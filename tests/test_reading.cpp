@@ -362,7 +362,7 @@ TEST(ReadingFuzz, MutatedFilesNeverCrash) {
           for (Index v : t) ASSERT_LT(v, m.points.size());
         ++parsed;
         try {
-          const Result r = compare(m, m);
+          const CompareResult r = compare(m, m);
           EXPECT_TRUE(std::isfinite(r.tpdm) && r.tpdm >= 0) << r.tpdm;
         } catch (const Error& e) {
           EXPECT_NE(e.code(), ErrorCode::internal) << e.what();

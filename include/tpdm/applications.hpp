@@ -33,7 +33,7 @@ struct QuantizationOptions {
   double local_tau = 0.40;  // on the 95th percentile of LTPDM, on `local_scale`
   LocalScale local_scale = LocalScale::fitted;
   QuantizeGrid grid = QuantizeGrid::per_axis;
-  Options metric;
+  CompareOptions metric;
 };
 
 QuantizationStudy quantization_study(const Mesh& mesh, const QuantizationOptions& options);
@@ -46,7 +46,7 @@ struct CalibrationOptions {
   double tolerance = 0.01;   // |score - target| accepted
   int max_iterations = 40;
   DistortionStep base;       // the other parameters (direction, region, seed, grid, ...)
-  Options metric;
+  CompareOptions metric;
 };
 
 struct CalibrationResult {

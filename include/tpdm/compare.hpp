@@ -13,7 +13,7 @@
 namespace tpdm {
 
 // Every constant of the paper, with the paper's value as default.
-struct Options {
+struct CompareOptions {
   double radius_ratio = 0.005;        // Sec. 3.2: ball radius / reference bounding-box diagonal
   BoxKind box = BoxKind::principal;   // which bounding box (project's choice: rotation-invariant)
   bool compensate_borders = true;     // eq. 1 at borders (project's choice, docs/choices.md)
@@ -33,7 +33,7 @@ struct Options {
 };
 
 // Throws tpdm::Error (usage) naming the first option out of its range.
-void validate(const Options& options);
+void validate(const CompareOptions& options);
 
 struct StageSeconds {
   double adjacency = 0;
@@ -46,7 +46,7 @@ struct StageSeconds {
   double pooling = 0;
 };
 
-struct Result {
+struct CompareResult {
   double tpdm = 0;        // eq. 6
   double score = 0;       // eq. 7
   double ltpdm_p95 = 0;   // options.local_percentile of LTPDM over the reference vertices
@@ -63,7 +63,7 @@ struct Result {
 
 // Compares `distorted` against `reference`. Both meshes must be non-empty
 // (read_mesh guarantees it). Warns when they do not look aligned.
-Result compare(const Mesh& reference, const Mesh& distorted, const Options& options = {});
+CompareResult compare(const Mesh& reference, const Mesh& distorted, const CompareOptions& options = {});
 
 // The reference's side of compare(), computed once for many distorted meshes
 // (tpdm eval): its connectivity, curvature (eq. 1), eps, roughness weights
@@ -71,15 +71,15 @@ Result compare(const Mesh& reference, const Mesh& distorted, const Options& opti
 // the same bits as compare(reference, d, options). It refers to `reference`
 // (or to a copy without degenerate triangles), which must outlive it.
 struct PreparedReference {
-  explicit PreparedReference(const Mesh& reference, const Options& options = {});
+  explicit PreparedReference(const Mesh& reference, const CompareOptions& options = {});
   // A reference without degenerate triangles and its connectivity.
-  PreparedReference(const Mesh& clean_reference, Adjacency adjacency, const Options& options);
+  PreparedReference(const Mesh& clean_reference, Adjacency adjacency, const CompareOptions& options);
   PreparedReference(const PreparedReference&) = delete;
   PreparedReference& operator=(const PreparedReference&) = delete;
 
   const Mesh& mesh() const { return *source_; }
 
-  Options options;
+  CompareOptions options;
   std::vector<std::string> warnings;
   Adjacency adjacency;
   std::vector<std::uint8_t> used;           // referenced vertices
@@ -96,8 +96,8 @@ struct PreparedReference {
   const Mesh* source_ = nullptr;
 };
 
-// Result::seconds then holds only the distorted mesh's stages.
-Result compare(const PreparedReference& reference, const Mesh& distorted);
+// CompareResult::seconds then holds only the distorted mesh's stages.
+CompareResult compare(const PreparedReference& reference, const Mesh& distorted);
 
 // Warning text when the two boxes are far apart or of very different size; empty otherwise.
 std::string alignment_warning(const Mesh& reference, const Mesh& distorted);

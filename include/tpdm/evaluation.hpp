@@ -37,7 +37,7 @@ struct EvaluatedRow {
 
 struct EvaluationOptions {
   std::vector<MetricKind> metrics{MetricKind::tpdm};
-  Options metric;             // TPDM's options
+  CompareOptions metric;             // TPDM's options
   SamplingOptions sampling;   // Hausdorff and RMS sampling
 };
 
@@ -69,6 +69,6 @@ struct CorrelationTable {
 // FitMode::none), against the MOS normalised to [0, 1] by its range; SROCC
 // on the raw values. Overall: all rows pooled, or the mean over models.
 CorrelationTable correlation_table(const std::vector<EvaluatedRow>& rows, const std::vector<MetricKind>& metrics,
-                                   FitMode fit, Overall overall, const Options& metric_options = {});
+                                   FitMode fit, Overall overall, const CompareOptions& metric_options = {});
 
 }  // namespace tpdm
