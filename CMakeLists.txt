@@ -53,6 +53,7 @@ add_library(tpdm
   src/parallel.cpp
   src/huge_pages.cpp
   src/memory_check.cpp
+  src/scaling.cpp
 )
 target_include_directories(tpdm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -17,6 +17,7 @@
 #include "tpdm/roughness.hpp"
 #include "tpdm/statistics.hpp"
 #include "tpdm/tensor_distance.hpp"
+#include "scaling.hpp"
 
 namespace tpdm {
 
@@ -104,7 +105,14 @@ void report(const CompareOptions& o, const char* name, int index) {
 
 PreparedReference::PreparedReference(const Mesh& reference, const CompareOptions& options) : options(options) {
   validate(options);
-  source_ = &cleaned(reference, cleaned_, "reference", warnings);
+  // Far from unit size: computed on a copy scaled by a power of two (exact).
+  scale_exponent = detail::normalising_exponent(reference);
+  if (scale_exponent != 0) {
+    scaled_ = detail::scaled(reference, scale_exponent);
+    source_ = &cleaned(scaled_, cleaned_, "reference", warnings);
+  } else {
+    source_ = &cleaned(reference, cleaned_, "reference", warnings);
+  }
   if (source_->triangles.empty()) throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
   report(options, "connectivity", 0);
   const auto t = Clock::now();
@@ -173,7 +181,23 @@ void PreparedReference::finish() {
   vertex_area = vertex_areas(reference, adjacency);
 }
 
-CompareResult compare(const PreparedReference& prepared, const Mesh& distorted) {
+namespace {
+
+// The result of meshes scaled by 2^-k, in the units of the input.
+CompareResult unscaled(CompareResult r, int k) {
+  r.radius = std::ldexp(r.radius, k);
+  r.epsilon = std::ldexp(r.epsilon, -k);
+  return r;
+}
+
+}  // namespace
+
+CompareResult compare(const PreparedReference& prepared, const Mesh& distorted_in) {
+  const int k = prepared.scale_exponent;
+  detail::check_relative_size(distorted_in, k);
+  Mesh scaled_distorted;
+  if (k != 0) scaled_distorted = detail::scaled(distorted_in, k);
+  const Mesh& distorted = k != 0 ? scaled_distorted : distorted_in;
   const auto start = Clock::now();
   std::vector<std::string> cleaning;
   Mesh copy;
@@ -182,15 +206,19 @@ CompareResult compare(const PreparedReference& prepared, const Mesh& distorted) 
   // Only the stages run by this call: the reference's were timed when it was prepared.
   StageSeconds seconds;
   if (same_connectivity(prepared.mesh(), dist))
-    return compare_distorted(prepared, dist, prepared.adjacency, cleaning, seconds, start, {});
+    return unscaled(compare_distorted(prepared, dist, prepared.adjacency, cleaning, seconds, start, {}), k);
   const auto t = Clock::now();
   const Adjacency adj = build_adjacency(dist);
   seconds.adjacency = since(t);
-  return compare_distorted(prepared, dist, adj, cleaning, seconds, start, {});
+  return unscaled(compare_distorted(prepared, dist, adj, cleaning, seconds, start, {}), k);
 }
 
 CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const CompareOptions& o) {
   validate(o);
+  // Far from unit size: the pair is computed scaled by a power of two (exact).
+  const int k = detail::normalising_exponent(reference_in);
+  detail::check_relative_size(distorted_in, k);
+  if (k != 0) return unscaled(compare(detail::scaled(reference_in, k), detail::scaled(distorted_in, k), o), k);
   const auto start = Clock::now();
   std::vector<std::string> cleaning;
   Mesh ref_copy, dist_copy;

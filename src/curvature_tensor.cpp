@@ -10,6 +10,7 @@
 #include "tpdm/angle.hpp"
 #include "tpdm/error.hpp"
 #include "ordered_sum.hpp"
+#include "scaling.hpp"
 
 namespace tpdm {
 
@@ -486,6 +487,13 @@ Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
 
 CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double radius,
                                  const CurvatureOptions& options) {
+  // Far from unit size: on a copy scaled by 2^-k (exact), curvatures scaled back.
+  if (const int k = detail::normalising_exponent(mesh); k != 0) {
+    CurvatureField f = curvature_tensors(detail::scaled(mesh, k), adj, std::ldexp(radius, -k), options);
+    for (double& x : f.kmin) x = std::ldexp(x, -k);
+    for (double& x : f.kmax) x = std::ldexp(x, -k);
+    return f;
+  }
   const std::size_t nv = mesh.points.size();
   if (nv >= (std::size_t{1} << 31)) throw Error(ErrorCode::bad_input, "meshes of 2^31 vertices or more are not supported");
   const BallData data = ball_data(mesh, adj);

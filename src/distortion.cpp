@@ -9,6 +9,7 @@
 #include "tpdm/compare.hpp"
 #include "tpdm/curvature_tensor.hpp"
 #include "tpdm/roughness.hpp"
+#include "scaling.hpp"
 
 namespace tpdm {
 
@@ -71,6 +72,8 @@ std::vector<std::uint8_t> select_region(const Mesh& mesh, Region region, double 
 }
 
 Mesh add_noise(const Mesh& mesh, const NoiseOptions& o) {
+  // Far from unit size: on a copy scaled by 2^-k (the noise is relative), scaled back.
+  if (const int k = detail::normalising_exponent(mesh); k != 0) return detail::scaled(add_noise(detail::scaled(mesh, k), o), -k);
   const std::vector<std::uint8_t> sel = select_region(mesh, o.region);
   double d = bounding_box(mesh).diagonal();
   if (o.scale == NoiseScale::centroid) {

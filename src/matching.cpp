@@ -80,7 +80,12 @@ struct SurfaceIndex::Impl {
   const Mesh* mesh = nullptr;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  double scale = 0;  // largest |coordinate|, for the float padding
+  // The BVH holds (p - origin) * inv_scale in float (inv_scale a power of
+  // two: the box's coordinates within [-1, 1]), so that float neither
+  // underflows nor overflows, and keeps its precision far from the origin.
+  Vec3 origin = Vec3::Zero();
+  double inv_scale = 1;
+  double scale = 0;  // largest |scaled coordinate|, for the float padding
   // The BVH's primitives: consecutive triangles that share an edge, paired
   // (half the boxes); primitive q holds triangles first[q] .. first[q + 1) - 1.
   std::vector<Index> first;
@@ -97,30 +102,34 @@ struct QueryState {
   const Mesh* mesh;
   const Index* first;
   Vec3 p;
-  double pad;
+  double inv_scale;  // of the BVH's frame
+  double pad;        // in the BVH's frame
   double best_d2;
   SurfacePoint best;
 };
 
+// Triangle f as a candidate: exact distance in double, ties to the smaller index.
+inline bool consider(QueryState& s, Index f) {
+  const Triangle& t = s.mesh->triangles[f];
+  std::array<double, 3> bary;
+  const double d2 = closest_point_on_triangle(s.p, s.mesh->points[t[0]], s.mesh->points[t[1]], s.mesh->points[t[2]], bary);
+  if (d2 < s.best_d2 || (d2 == s.best_d2 && f < s.best.face)) {
+    s.best_d2 = d2;
+    s.best.face = f;
+    s.best.bary = bary;
+    return true;
+  }
+  return false;
+}
+
 bool query_callback(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
   bool improved = false;
-  for (Index f = s->first[args->primID]; f < s->first[args->primID + 1]; ++f) {
-    const Triangle& t = s->mesh->triangles[f];
-    std::array<double, 3> bary;
-    const double d2 = closest_point_on_triangle(s->p, s->mesh->points[t[0]], s->mesh->points[t[1]],
-                                                s->mesh->points[t[2]], bary);
-    if (d2 < s->best_d2 || (d2 == s->best_d2 && f < s->best.face)) {
-      s->best_d2 = d2;
-      s->best.face = f;
-      s->best.bary = bary;
-      improved = true;
-    }
-  }
+  for (Index f = s->first[args->primID]; f < s->first[args->primID + 1]; ++f) improved |= consider(*s, f);
   if (!improved) return false;
   // Shrink the search, padded for the float boxes and float query point so
   // that no candidate at the same exact distance is culled.
-  const float r = static_cast<float>(std::sqrt(s->best_d2) * (1 + 1e-6) + s->pad);
+  const float r = static_cast<float>(std::sqrt(s->best_d2) * s->inv_scale * (1 + 1e-6) + s->pad);
   if (!(r < args->query->radius)) return false;
   args->query->radius = r;
   return true;
@@ -181,13 +190,24 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
     out[0] = a[0], out[1] = a[1], out[2] = a[2], out[3] = a[2];
     if (first[q + 1] - first[q] == 2) corners_lacking(a, mesh.triangles[first[q] + 1], out[3]);
   }
-  double scale = 0;
   const std::ptrdiff_t nv = static_cast<std::ptrdiff_t>(mesh.points.size());
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (const Vec3& p : mesh.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double half = nv > 0 ? (0.5 * hi - 0.5 * lo).maxCoeff() : 0.0;
+  impl_->origin = nv > 0 ? Vec3(0.5 * lo + 0.5 * hi) : Vec3::Zero();
+  impl_->inv_scale = half > 0 && std::isfinite(half) ? std::ldexp(1.0, -std::ilogb(half) - 1) : 1.0;
+  const Vec3 origin = impl_->origin;
+  const double inv = impl_->inv_scale;
+  double scale = 0;
 #pragma omp parallel for schedule(static) reduction(max : scale)
   for (std::ptrdiff_t v = 0; v < nv; ++v) {
     for (int k = 0; k < 3; ++k) {
-      vb[3 * v + k] = static_cast<float>(mesh.points[static_cast<std::size_t>(v)][k]);
-      scale = std::max(scale, std::abs(mesh.points[static_cast<std::size_t>(v)][k]));
+      const double x = (mesh.points[static_cast<std::size_t>(v)][k] - origin[k]) * inv;
+      vb[3 * v + k] = static_cast<float>(x);
+      scale = std::max(scale, std::abs(x));
     }
   }
   impl_->scale = scale;
@@ -212,20 +232,28 @@ SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance) const {
   s.mesh = impl_->mesh;
   s.first = impl_->first.data();
   s.p = p;
+  s.inv_scale = impl_->inv_scale;
+  const Vec3 q = (p - impl_->origin) * impl_->inv_scale;  // in the BVH's frame
   // float rounding of the boxes and of the query point: a few ulps of the coordinates
-  s.pad = 1e-6 * (impl_->scale + p.cwiseAbs().maxCoeff()) + 1e-30;
+  s.pad = 1e-6 * (impl_->scale + q.cwiseAbs().maxCoeff()) + 1e-30;
   s.best_d2 = std::isfinite(max_distance) ? max_distance * max_distance : std::numeric_limits<double>::infinity();
   s.best.face = std::numeric_limits<Index>::max();
-  RTCPointQuery q;
-  q.x = static_cast<float>(p[0]);
-  q.y = static_cast<float>(p[1]);
-  q.z = static_cast<float>(p[2]);
-  q.time = 0;
-  q.radius = std::isfinite(max_distance) ? static_cast<float>(max_distance * (1 + 1e-6) + s.pad)
-                                         : std::numeric_limits<float>::infinity();
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(impl_->scene, &q, &context, query_callback, &s);
+  if (!(q.cwiseAbs().maxCoeff() < 1e30)) {
+    // Beyond float's range from the surface: every triangle, in order.
+    for (Index f = 0; f < s.mesh->triangles.size(); ++f) consider(s, f);
+  } else {
+    RTCPointQuery query;
+    query.x = static_cast<float>(q[0]);
+    query.y = static_cast<float>(q[1]);
+    query.z = static_cast<float>(q[2]);
+    query.time = 0;
+    query.radius = std::isfinite(max_distance)
+                       ? static_cast<float>(max_distance * impl_->inv_scale * (1 + 1e-6) + s.pad)
+                       : std::numeric_limits<float>::infinity();
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    rtcPointQuery(impl_->scene, &query, &context, query_callback, &s);
+  }
   if (s.best.face == std::numeric_limits<Index>::max()) return kNotProjected;
   s.best.distance = std::sqrt(s.best_d2);
   return s.best;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "tpdm/statistics.hpp"
+#include "scaling.hpp"
 
 namespace tpdm {
 
@@ -143,6 +144,15 @@ std::vector<double> roughness_to_weight(std::span<const double> roughness, std::
 
 RoughnessWeights roughness_weights(const Mesh& mesh, const Adjacency& adj, const CurvatureField& field,
                                    const RoughnessOptions& o) {
+  // Far from unit size: on a copy scaled by 2^-k (exact); roughness is dimensionless.
+  if (const int k = detail::normalising_exponent(mesh); k != 0) {
+    CurvatureField f = field;
+    for (double& x : f.kmin) x = std::ldexp(x, k);
+    for (double& x : f.kmax) x = std::ldexp(x, k);
+    RoughnessOptions so = o;
+    so.epsilon = std::ldexp(o.epsilon, k);
+    return roughness_weights(detail::scaled(mesh, k), adj, f, so);
+  }
   const std::size_t nv = field.size();
   RoughnessWeights r;
   r.anisotropy.resize(nv);

@@ -15,11 +15,15 @@ constexpr Index kUnused = static_cast<Index>(-1);
 
 Mesh simplify(const Mesh& mesh, double ratio) {
   if (!(ratio > 0 && ratio <= 1)) throw Error(ErrorCode::usage, "invalid option: simplification ratio must be in (0, 1]");
-  // Positions relative to the box centre, so that float keeps their precision.
-  const Vec3 centre = bounding_box(mesh).center();
+  // Positions relative to the box centre, over its size, so that float keeps
+  // their precision at any scale.
+  const BoundingBox box = bounding_box(mesh);
+  const Vec3 centre = 0.5 * box.min + 0.5 * box.max;
+  const double half = (0.5 * box.max - 0.5 * box.min).maxCoeff();
+  const double inv = half > 0 ? std::ldexp(1.0, -std::ilogb(half)) : 1.0;
   std::vector<float> positions(3 * mesh.points.size());
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
-    for (int k = 0; k < 3; ++k) positions[3 * v + k] = static_cast<float>(mesh.points[v][k] - centre[k]);
+    for (int k = 0; k < 3; ++k) positions[3 * v + k] = static_cast<float>((mesh.points[v][k] - centre[k]) * inv);
   std::vector<unsigned> indices(3 * mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) indices[3 * f + k] = mesh.triangles[f][k];

@@ -6,6 +6,7 @@
 
 #include "tpdm/distortion.hpp"
 #include "tpdm/error.hpp"
+#include "scaling.hpp"
 
 namespace tpdm {
 
@@ -59,6 +60,18 @@ OneSidedDistance one_sided_distance(const SurfaceSample& from, const SurfaceInde
 }
 
 SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const SamplingOptions& o) {
+  // Far from unit size: on copies scaled by 2^-k (exact), lengths scaled back.
+  if (const int k = detail::normalising_exponent(a); k != 0) {
+    detail::check_relative_size(b, k);
+    SurfaceDistance r = surface_distance(detail::scaled(a, k), detail::scaled(b, k), o);
+    for (OneSidedDistance* d : {&r.ab, &r.ba}) {
+      d->hausdorff = std::ldexp(d->hausdorff, k);
+      d->rms = std::ldexp(d->rms, k);
+      d->mean = std::ldexp(d->mean, k);
+    }
+    for (double* x : {&r.hausdorff, &r.rms, &r.mrms, &r.diagonal}) *x = std::ldexp(*x, k);
+    return r;
+  }
   SurfaceDistance r;
   const SurfaceSample sa = sample_surface(a, o), sb = sample_surface(b, o);
   {

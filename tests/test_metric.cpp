@@ -15,6 +15,7 @@
 #include "tpdm/io.hpp"
 #include "tpdm/parallel.hpp"
 #include "tpdm/psychometric.hpp"
+#include "tpdm/surface_distance.hpp"
 #include "tpdm/tensor_distance.hpp"
 
 using namespace tpdm;
@@ -357,4 +358,47 @@ TEST(Parallel, RunBothRunsBothAndRethrowsTheFirstFailure) {
     EXPECT_EQ(message(fail("first"), [] {}), "first") << threads;
   }
   set_thread_count(0);
+}
+
+TEST(Metric, ScaleFree) {
+  // The same pair scaled by 1e-100 .. 1e100 (and 1e+-250) gives the same TPDM
+  // within 1e-9 relative, and the same relative distances: never a silent 0.
+  const Mesh ref = read_mesh(TPDM_REPO_DATA "/bimba.off");
+  NoiseOptions no;
+  no.amplitude = 0.002;
+  const Mesh dist = add_noise(ref, no);
+  const CompareResult base = compare(ref, dist);
+  SamplingOptions so;
+  so.samples_per_face = 2;
+  const SurfaceDistance geometric = surface_distance(ref, dist, so);
+  ASSERT_GT(base.tpdm, 0.05);
+  for (const double scale : {1e-250, 1e-100, 1e-20, 1e20, 1e100, 1e250}) {
+    auto times = [&](const Mesh& m) {
+      Mesh s = m;
+      for (Vec3& p : s.points) p *= scale;
+      return s;
+    };
+    const Mesh a = times(ref), b = times(dist);
+    const CompareResult r = compare(a, b);
+    EXPECT_NEAR(r.tpdm, base.tpdm, 1e-9 * base.tpdm) << scale;
+    EXPECT_NEAR(r.ltpdm_p95, base.ltpdm_p95, 1e-9 * base.ltpdm_p95) << scale;
+    EXPECT_NEAR(r.radius / scale, base.radius, 1e-9 * base.radius) << scale;
+    EXPECT_NEAR(r.epsilon * scale, base.epsilon, 1e-9 * base.epsilon) << scale;
+    const PreparedReference prepared(a);
+    EXPECT_EQ(compare(prepared, b).tpdm, r.tpdm) << scale;
+    const SurfaceDistance d = surface_distance(a, b, so);
+    EXPECT_NEAR(d.hausdorff / d.diagonal, geometric.hausdorff / geometric.diagonal, 1e-9) << scale;
+    EXPECT_NEAR(d.rms / d.diagonal, geometric.rms / geometric.diagonal, 1e-9) << scale;
+    const CurvatureField f = curvature_tensors(a, 0.01 * scale);
+    const CurvatureField g = curvature_tensors(ref, 0.01);
+    EXPECT_NEAR(f.kmax[100] * scale, g.kmax[100], 1e-9 * g.kmax[100]) << scale;
+  }
+  // Within 2^-40 .. 2^40 nothing is scaled: a power of two changes no bit.
+  Mesh a = ref, b = dist;
+  for (Vec3& p : a.points) p *= 0x1p30;
+  for (Vec3& p : b.points) p *= 0x1p30;
+  EXPECT_EQ(compare(a, b).tpdm, base.tpdm);
+  // A distorted mesh 2^200 times the reference's size is refused, not computed.
+  for (Vec3& p : b.points) p *= 0x1p220;
+  EXPECT_THROW(compare(a, b), Error);
 }

@@ -66,21 +66,22 @@ struct CompareResult {
 CompareResult compare(const Mesh& reference, const Mesh& distorted, const CompareOptions& options = {});
 
 // The reference's side of compare(), computed once for many distorted meshes
-// (tpdm eval): its connectivity, curvature (eq. 1), eps, roughness weights
-// (Sec. 3.3) and the self-comparison of Sec. 4.1. compare(prepared, d) gives
-// the same bits as compare(reference, d, options). It refers to `reference`
-// (or to a copy without degenerate triangles), which must outlive it.
+// (tpdm eval, tpdm batch): its connectivity, curvature (eq. 1), eps,
+// roughness weights (Sec. 3.3) and the self-comparison of Sec. 4.1.
+// compare(prepared, d) gives the same bits as compare(reference, d, options).
+// It refers to `reference` (or to a copy), which must outlive it.
 struct PreparedReference {
   explicit PreparedReference(const Mesh& reference, const CompareOptions& options = {});
-  // A reference without degenerate triangles and its connectivity.
-  PreparedReference(const Mesh& clean_reference, Adjacency adjacency, const CompareOptions& options);
   PreparedReference(const PreparedReference&) = delete;
   PreparedReference& operator=(const PreparedReference&) = delete;
 
+  // The mesh the fields below belong to: the reference without its degenerate
+  // triangles, scaled by 2^-scale_exponent when it is far from unit size.
   const Mesh& mesh() const { return *source_; }
 
   CompareOptions options;
   std::vector<std::string> warnings;
+  int scale_exponent = 0;                   // lengths below are 2^-scale_exponent times the input's
   Adjacency adjacency;
   std::vector<std::uint8_t> used;           // referenced vertices
   CurvatureField field;
@@ -91,8 +92,11 @@ struct PreparedReference {
   StageSeconds seconds;                     // the reference's stages
 
  private:
+  friend CompareResult compare(const Mesh&, const Mesh&, const CompareOptions&);
+  // A reference without degenerate triangles, within unit scale, and its connectivity.
+  PreparedReference(const Mesh& clean_reference, Adjacency adjacency, const CompareOptions& options);
   void finish();
-  Mesh cleaned_;
+  Mesh scaled_, cleaned_;
   const Mesh* source_ = nullptr;
 };
 

@@ -26,8 +26,12 @@ struct Mesh {
 struct BoundingBox {
   Vec3 min = Vec3::Constant(0.0);
   Vec3 max = Vec3::Constant(0.0);
-  Vec3 center() const { return 0.5 * (min + max); }
-  double diagonal() const { return (max - min).norm(); }
+  Vec3 center() const { return 0.5 * min + 0.5 * max; }  // no overflow for any finite box
+  double diagonal() const {
+    const Vec3 d = max - min;
+    const double n = d.norm();  // squares: safe within 1e-140 .. 1e150
+    return n > 1e-140 && n < 1e150 ? n : d.stableNorm();
+  }
 };
 
 // Box of the vertices referenced by at least one triangle (unreferenced
