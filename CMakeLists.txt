@@ -30,6 +30,7 @@ add_library(tpdm
   src/read_ply.cpp
   src/read_stl.cpp
   src/writing.cpp
+  src/output.cpp
   src/adjacency.cpp
   src/ball_geometry.cpp
   src/curvature_tensor.cpp

@@ -262,7 +262,9 @@ SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t
   for (std::size_t v = 0; v < n; ++v)
     bound[v] = v < shared && dist_used[v] ? (reference.points[v] - distorted.points[v]).norm()
                                           : std::numeric_limits<double>::infinity();
-  return project_points(index, reference.points, used, bound);
+  // A tie goes to the distorted vertex of the same index's triangles: an
+  // identical copy gives 0, also with coincident vertices.
+  return project_points(index, reference.points, used, bound, /*prefer_same_index=*/true);
 }
 
 // The distorted mesh's side, with its connectivity; `matches` empty: not made yet.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tpdm/output.hpp"
 #include "writing_detail.hpp"
 
 namespace tpdm {
@@ -37,7 +38,7 @@ void write_distance_map(const Mesh& mesh, const std::vector<double>& values, dou
   extras.quality = &quality;
   extras.colours = &colours;
   extras.float_coordinates = true;
-  detail::write_file(path, detail::encode_ply(mesh, true, extras));
+  write_file_atomic(path, detail::encode_ply(mesh, true, extras));
 }
 
 }  // namespace tpdm

@@ -106,17 +106,23 @@ struct QueryState {
   double pad;        // in the BVH's frame
   double best_d2;
   SurfacePoint best;
+  Index prefer;     // a tie goes first to a triangle with this vertex (kNoVertex: none)
+  bool best_has;    // best holds `prefer`
 };
 
-// Triangle f as a candidate: exact distance in double, ties to the smaller index.
+// Triangle f as a candidate: exact distance in double; a tie goes to a
+// triangle that holds `prefer`, then to the smaller index.
 inline bool consider(QueryState& s, Index f) {
   const Triangle& t = s.mesh->triangles[f];
   std::array<double, 3> bary;
   const double d2 = closest_point_on_triangle(s.p, s.mesh->points[t[0]], s.mesh->points[t[1]], s.mesh->points[t[2]], bary);
-  if (d2 < s.best_d2 || (d2 == s.best_d2 && f < s.best.face)) {
+  if (!(d2 <= s.best_d2)) return false;  // NaN (a degenerate triangle) never wins
+  const bool has = t[0] == s.prefer || t[1] == s.prefer || t[2] == s.prefer;
+  if (d2 < s.best_d2 || has > s.best_has || (has == s.best_has && f < s.best.face)) {
     s.best_d2 = d2;
     s.best.face = f;
     s.best.bary = bary;
+    s.best_has = has;
     return true;
   }
   return false;
@@ -227,8 +233,10 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
 
 SurfaceIndex::~SurfaceIndex() = default;
 
-SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance) const {
+SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance, Index prefer) const {
   QueryState s;
+  s.prefer = prefer;
+  s.best_has = false;
   s.mesh = impl_->mesh;
   s.first = impl_->first.data();
   s.p = p;
@@ -277,11 +285,13 @@ SurfacePoints project_each(std::span<const Vec3> points, std::span<const std::ui
 }  // namespace
 
 SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
-                             std::span<const std::uint8_t> active, std::span<const double> bounds) {
+                             std::span<const std::uint8_t> active, std::span<const double> bounds,
+                             bool prefer_same_index) {
   return project_each(points, active, [&](std::size_t k) {
+    const Index prefer = prefer_same_index ? static_cast<Index>(k) : kNoVertex;
     // A little above the bound: the candidate that gave it must not be lost to rounding.
-    const SurfacePoint sp = index.closest(points[k], bounds[k] * (1 + 1e-9));
-    return std::isfinite(sp.distance) ? sp : index.closest(points[k]);
+    const SurfacePoint sp = index.closest(points[k], bounds[k] * (1 + 1e-9), prefer);
+    return std::isfinite(sp.distance) ? sp : index.closest(points[k], std::numeric_limits<double>::infinity(), prefer);
   });
 }
 

@@ -9,6 +9,7 @@
 
 #include "tpdm/error.hpp"
 #include "tpdm/io.hpp"
+#include "tpdm/output.hpp"
 #include "writing_detail.hpp"
 
 namespace tpdm {
@@ -166,23 +167,17 @@ std::string encode_ply(const Mesh& m, bool binary, const PlyVertexExtras& extras
   return out;
 }
 
-void write_file(const std::string& path, const std::string& bytes) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) throw Error(ErrorCode::output, path + ": cannot write: " + std::strerror(errno));
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())
-    throw Error(ErrorCode::output, path + ": write failed: " + std::strerror(errno));
-  std::FILE* raw = file.release();
-  if (std::fclose(raw) != 0) throw Error(ErrorCode::output, path + ": write failed: " + std::strerror(errno));
-}
-
 }  // namespace detail
 
 void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options) {
   MeshFormat format;
-  try {
-    format = format_from_path(path);
-  } catch (const Error& e) {
-    throw Error(ErrorCode::output, e.what());
+  if (options.format) {
+    format = *options.format;
+  } else if (const auto f = format_from_extension(path)) {
+    format = *f;
+  } else {
+    throw Error(ErrorCode::output, (path == "-" ? std::string("standard output") : path) +
+                                       ": unknown mesh format (expected .off, .obj, .ply or .stl, or give the format)");
   }
   std::string bytes;
   switch (format) {
@@ -191,7 +186,7 @@ void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& o
     case MeshFormat::ply: bytes = detail::encode_ply(mesh, options.binary); break;
     case MeshFormat::stl: bytes = detail::encode_stl(mesh, options.binary); break;
   }
-  detail::write_file(path, bytes);
+  write_file_atomic(path, bytes);
 }
 
 }  // namespace tpdm

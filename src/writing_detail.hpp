@@ -18,7 +18,4 @@ struct PlyVertexExtras {
 
 std::string encode_ply(const Mesh& mesh, bool binary, const PlyVertexExtras& extras = {});
 
-// Writes `bytes` to `path`; throws tpdm::Error (output) on failure.
-void write_file(const std::string& path, const std::string& bytes);
-
 }  // namespace tpdm::detail

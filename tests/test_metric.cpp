@@ -15,6 +15,7 @@
 #include "tpdm/io.hpp"
 #include "tpdm/parallel.hpp"
 #include "tpdm/psychometric.hpp"
+#include "tpdm/statistics.hpp"
 #include "tpdm/surface_distance.hpp"
 #include "tpdm/tensor_distance.hpp"
 
@@ -222,13 +223,26 @@ TEST(Metric, TouchingComponentIsRepairedByTheSelfComparison) {
   both.points.insert(both.points.end(), b.points.begin(), b.points.end());
   for (const Triangle& t : b.triangles) both.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 
+  // The identical copy is 0 (the tie goes to the vertex's own triangles); in
+  // a copy where Bimba moves a little at that vertex, the sphere, still
+  // through it, is closer: the vertex is misprojected onto the sphere.
+  EXPECT_EQ(compare(both, both).tpdm, 0.0);
+  const Index v = offset + touch;
+  Mesh moved = both;
+  moved.points[v] += 1e-4 * bounding_box(b).diagonal() * vertex_normals(both)[v];
   CompareOptions no_fix;
   no_fix.fix_components = false;
-  const CompareResult raw = compare(both, both, no_fix);
-  EXPECT_GT(raw.ltpdm[offset + touch], 0.0);
-  const CompareResult fixed = compare(both, both);
+  const CompareResult raw = compare(both, moved, no_fix);
+  const CompareResult fixed = compare(both, moved);
   EXPECT_EQ(fixed.misprojected, 1u);
-  EXPECT_EQ(fixed.tpdm, 0.0);
+  // Repaired: the median of its neighbours' values (none of them flagged).
+  const Adjacency adj = build_adjacency(both);
+  std::vector<double> ring;
+  for (Index w : adj.neighbours(v)) ring.push_back(fixed.ltpdm[w]);
+  EXPECT_EQ(fixed.ltpdm[v], median_in_place(ring));
+  EXPECT_GT(raw.ltpdm[v], 3 * fixed.ltpdm[v]);
+  for (std::size_t i = 0; i < both.points.size(); ++i)
+    if (i != v) ASSERT_EQ(raw.ltpdm[i], fixed.ltpdm[i]) << i;
 }
 
 TEST(Metric, DegenerateTrianglesMadeInMemoryAreIgnoredWithAWarning) {
@@ -401,4 +415,40 @@ TEST(Metric, ScaleFree) {
   // A distorted mesh 2^200 times the reference's size is refused, not computed.
   for (Vec3& p : b.points) p *= 0x1p220;
   EXPECT_THROW(compare(a, b), Error);
+}
+
+TEST(Metric, IdentityIsZeroWithCoincidentVerticesFinsAndComponents) {
+  // A reference vertex is matched onto its own triangles on a tie, so an
+  // identical copy gives LTPDM 0 everywhere, whatever lies at the same place.
+  auto expect_zero = [](const Mesh& m, const std::string& what) {
+    const CompareResult r = compare(m, m);
+    EXPECT_EQ(r.tpdm, 0.0) << what;
+    EXPECT_EQ(r.ltpdm_max, 0.0) << what;
+    for (double x : r.ltpdm) ASSERT_EQ(x, 0.0) << what;
+  };
+  expect_zero(read_mesh(TPDM_TEST_DATA "/cow.off"), "cow.off (coincident vertices)");
+  // Every vertex duplicated: the icosphere as a soup of separate triangles.
+  const Mesh sphere = test::icosphere(1.0, 3);
+  Mesh soup;
+  for (const Triangle& t : sphere.triangles) {
+    const Index base = static_cast<Index>(soup.points.size());
+    for (Index v : t) soup.points.push_back(sphere.points[v]);
+    soup.triangles.push_back({base, base + 1, base + 2});
+  }
+  expect_zero(soup, "triangle soup");
+  // Duplicated vertices along a seam, a fin (non-manifold edge), and a second
+  // component touching the first at a vertex.
+  Mesh seam = sphere;
+  const Index twin = static_cast<Index>(seam.points.size());
+  seam.points.push_back(seam.points[seam.triangles[0][0]]);
+  seam.triangles[0][0] = twin;
+  const Index tip = static_cast<Index>(seam.points.size());
+  seam.points.emplace_back(0.3, 0.2, 1.6);
+  seam.triangles.push_back({seam.triangles[5][0], seam.triangles[5][1], tip});
+  const Mesh other = test::icosphere(0.5, 2);
+  const Index offset = static_cast<Index>(seam.points.size());
+  const Vec3 shift = sphere.points[7] - other.points[0];
+  for (const Vec3& p : other.points) seam.points.push_back(p + shift);
+  for (const Triangle& t : other.triangles) seam.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  expect_zero(seam, "seam, fin and touching component");
 }

@@ -61,10 +61,13 @@ std::optional<MeshFormat> parse_format_name(std::string_view name);
 const char* format_name(MeshFormat format);
 
 struct WriteOptions {
-  bool binary = true;  // PLY and STL: binary (little endian) or ascii
+  bool binary = true;               // PLY and STL: binary (little endian) or ascii
+  std::optional<MeshFormat> format;  // empty: from the extension of the path
 };
 
-// Writes by the extension of `path`; throws tpdm::Error (output) on failure.
+// Writes the mesh atomically (output.hpp: the old file or nothing is left on
+// any failure); "-" is standard output (then `options.format` is needed).
+// Throws tpdm::Error (output) on failure.
 void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options = {});
 
 }  // namespace tpdm

@@ -6,7 +6,10 @@
 // share an edge (float boxes, conservatively padded); every
 // candidate's distance is computed in double precision, and ties go to the
 // triangle of smaller index, so the answer is exact and does not depend on
-// the BVH or the thread count.
+// the BVH or the thread count. A tie may first prefer the triangles of a given
+// vertex: a reference vertex is then matched onto its own triangles in an
+// identical copy, even where another vertex lies at the same place
+// (coincident vertices, touching components), so that identity gives 0.
 #pragma once
 
 #include <array>
@@ -27,6 +30,8 @@ struct SurfacePoint {
   std::array<double, 3> bary;  // weights of face's vertices 0, 1, 2
   double distance;             // infinite: not projected
 };
+inline constexpr Index kNoVertex = static_cast<Index>(-1);
+
 // What a point gets that is not projected (inactive, or nothing within reach).
 inline constexpr SurfacePoint kNotProjected{0, {1.0, 0.0, 0.0}, std::numeric_limits<double>::infinity()};
 using SurfacePoints = FirstTouchVector<SurfacePoint>;
@@ -45,8 +50,10 @@ class SurfaceIndex {
   SurfaceIndex& operator=(const SurfaceIndex&) = delete;
 
   // Closest point to p among the triangles within max_distance (infinite:
-  // all); distance stays infinite when none is.
-  SurfacePoint closest(const Vec3& p, double max_distance = std::numeric_limits<double>::infinity()) const;
+  // all); distance stays infinite when none is. Among triangles at the same
+  // distance, one that holds vertex `prefer` wins, then the smallest index.
+  SurfacePoint closest(const Vec3& p, double max_distance = std::numeric_limits<double>::infinity(),
+                       Index prefer = kNoVertex) const;
 
  private:
   struct Impl;
@@ -61,8 +68,10 @@ SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> po
 
 // The same, with a bound per point on its distance to the surface (any point
 // of the surface gives one): the search starts at that radius. The result is
-// the same as without bounds; only the search is shorter.
+// the same as without bounds; only the search is shorter. With
+// prefer_same_index, point k prefers the triangles of vertex k on a tie.
 SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
-                             std::span<const std::uint8_t> active, std::span<const double> bounds);
+                             std::span<const std::uint8_t> active, std::span<const double> bounds,
+                             bool prefer_same_index = false);
 
 }  // namespace tpdm
