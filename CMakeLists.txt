@@ -24,6 +24,7 @@ find_package(meshoptimizer REQUIRED)
 add_library(tpdm
   src/error.cpp
   src/mesh.cpp
+  src/weld.cpp
   src/reading.cpp
   src/read_off.cpp
   src/read_obj.cpp

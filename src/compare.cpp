@@ -43,17 +43,17 @@ std::string edge_warning(const char* which, const Adjacency& adj) {
 }  // namespace
 
 void validate(const CompareOptions& o) {
-  require(std::isfinite(o.radius_ratio) && o.radius_ratio > 0, "radius ratio must be > 0");
-  require(std::isfinite(o.epsilon_ratio) && o.epsilon_ratio >= 0, "epsilon ratio must be >= 0");
-  require(std::isfinite(o.anisotropy_threshold), "anisotropy threshold must be finite");
-  require(std::isfinite(o.weight_min) && std::isfinite(o.weight_max) && 0 <= o.weight_min &&
-              o.weight_min <= o.weight_max,
-          "weights need 0 <= min <= max");
-  require(0 <= o.low_percentile && o.low_percentile < o.high_percentile && o.high_percentile <= 100,
-          "percentiles need 0 <= low < high <= 100");
-  require(std::isfinite(o.minkowski_p) && o.minkowski_p >= 1, "Minkowski exponent must be >= 1");
-  require(std::isfinite(o.score_a) && std::isfinite(o.score_b), "score parameters must be finite");
-  require(0 <= o.local_percentile && o.local_percentile <= 100, "local percentile must be in [0, 100]");
+  auto in = [](double x, double lo, double hi) { return std::isfinite(x) && x >= lo && x <= hi; };
+  require(in(o.radius_ratio, 0, 0.25) && o.radius_ratio > 0, "radius ratio must be in (0, 0.25]");
+  require(in(o.epsilon_ratio, 0, 100), "epsilon ratio must be in [0, 100]");
+  require(in(o.anisotropy_threshold, 0, 1), "anisotropy threshold must be in [0, 1]");
+  require(in(o.weight_min, 0, 1e6) && in(o.weight_max, o.weight_min, 1e6),
+          "weights need 0 <= weight min <= weight max <= 1e6");
+  require(in(o.low_percentile, 0, 100) && in(o.high_percentile, 0, 100) && o.low_percentile < o.high_percentile,
+          "roughness percentiles need 0 <= low < high <= 100");
+  require(in(o.minkowski_p, 1, 100), "Minkowski exponent must be in [1, 100]");
+  require(in(o.score_a, -1e6, 1e6) && in(o.score_b, -1e6, 1e6), "score parameters must be finite, within +-1e6");
+  require(in(o.local_percentile, 0, 100), "local percentile must be in [0, 100]");
 }
 
 std::string alignment_warning(const Mesh& reference, const Mesh& distorted) {
@@ -105,14 +105,21 @@ void report(const CompareOptions& o, const char* name, int index) {
 
 PreparedReference::PreparedReference(const Mesh& reference, const CompareOptions& options) : options(options) {
   validate(options);
-  // Far from unit size: computed on a copy scaled by a power of two (exact).
-  scale_exponent = detail::normalising_exponent(reference);
-  if (scale_exponent != 0) {
-    scaled_ = detail::scaled(reference, scale_exponent);
-    source_ = &cleaned(scaled_, cleaned_, "reference", warnings);
-  } else {
-    source_ = &cleaned(reference, cleaned_, "reference", warnings);
+  const Mesh* m = &reference;
+  if (options.weld) {
+    WeldedMesh w = weld_vertices(reference);
+    welded_ = std::move(w.mesh);
+    weld_map = std::move(w.map);
+    welded = w.merged;
+    m = &welded_;
   }
+  // Far from unit size: computed on a copy scaled by a power of two (exact).
+  scale_exponent = detail::normalising_exponent(*m);
+  if (scale_exponent != 0) {
+    scaled_ = detail::scaled(*m, scale_exponent);
+    m = &scaled_;
+  }
+  source_ = &cleaned(*m, cleaned_, "reference", warnings);
   if (source_->triangles.empty()) throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
   report(options, "connectivity", 0);
   const auto t = Clock::now();
@@ -163,7 +170,12 @@ void PreparedReference::finish() {
   ro.weight_max = o.weight_max;
   ro.low_percentile = o.low_percentile;
   ro.high_percentile = o.high_percentile;
-  weight = roughness_weights(reference, adjacency, field, ro).weight();
+  RoughnessWeights rw = roughness_weights(reference, adjacency, field, ro);
+  weight = rw.weight();
+  if (o.details) {
+    rw_gamma = std::move(rw.rw_gamma);
+    rw_kappa = std::move(rw.rw_kappa);
+  }
   seconds.roughness = since(t);
 
   // Sec. 4.1: vertices that a self-comparison already projects onto another
@@ -183,10 +195,22 @@ void PreparedReference::finish() {
 
 namespace {
 
-// The result of meshes scaled by 2^-k, in the units of the input.
-CompareResult unscaled(CompareResult r, int k) {
-  r.radius = std::ldexp(r.radius, k);
-  r.epsilon = std::ldexp(r.epsilon, -k);
+// A result in the input's terms: lengths scaled back by 2^k (the meshes
+// were scaled by 2^-k), per-vertex arrays through the weld map (when welded).
+CompareResult to_input(CompareResult r, int k, const std::vector<Index>& weld_map) {
+  if (k != 0) {
+    r.radius = std::ldexp(r.radius, k);
+    r.epsilon = std::ldexp(r.epsilon, -k);
+    for (double& x : r.distance) x = std::ldexp(x, k);
+  }
+  if (!weld_map.empty()) {
+    for (std::vector<double>* a : {&r.ltpdm, &r.ltd, &r.rw_gamma, &r.rw_kappa, &r.distance}) {
+      if (a->empty()) continue;
+      std::vector<double> out(weld_map.size());
+      for (std::size_t v = 0; v < weld_map.size(); ++v) out[v] = (*a)[weld_map[v]];
+      a->swap(out);
+    }
+  }
   return r;
 }
 
@@ -194,10 +218,16 @@ CompareResult unscaled(CompareResult r, int k) {
 
 CompareResult compare(const PreparedReference& prepared, const Mesh& distorted_in) {
   const int k = prepared.scale_exponent;
-  detail::check_relative_size(distorted_in, k);
+  const Mesh* input = &distorted_in;
+  WeldedMesh welded;
+  if (prepared.options.weld) {
+    welded = weld_vertices(distorted_in);
+    input = &welded.mesh;
+  }
+  detail::check_relative_size(*input, k);
   Mesh scaled_distorted;
-  if (k != 0) scaled_distorted = detail::scaled(distorted_in, k);
-  const Mesh& distorted = k != 0 ? scaled_distorted : distorted_in;
+  if (k != 0) scaled_distorted = detail::scaled(*input, k);
+  const Mesh& distorted = k != 0 ? scaled_distorted : *input;
   const auto start = Clock::now();
   std::vector<std::string> cleaning;
   Mesh copy;
@@ -205,20 +235,35 @@ CompareResult compare(const PreparedReference& prepared, const Mesh& distorted_i
   if (dist.triangles.empty()) throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
   // Only the stages run by this call: the reference's were timed when it was prepared.
   StageSeconds seconds;
-  if (same_connectivity(prepared.mesh(), dist))
-    return unscaled(compare_distorted(prepared, dist, prepared.adjacency, cleaning, seconds, start, {}), k);
-  const auto t = Clock::now();
-  const Adjacency adj = build_adjacency(dist);
-  seconds.adjacency = since(t);
-  return unscaled(compare_distorted(prepared, dist, adj, cleaning, seconds, start, {}), k);
+  CompareResult r;
+  if (same_connectivity(prepared.mesh(), dist)) {
+    r = compare_distorted(prepared, dist, prepared.adjacency, cleaning, seconds, start, {});
+  } else {
+    const auto t = Clock::now();
+    const Adjacency adj = build_adjacency(dist);
+    seconds.adjacency = since(t);
+    r = compare_distorted(prepared, dist, adj, cleaning, seconds, start, {});
+  }
+  r.welded_reference = prepared.welded;
+  r.welded_distorted = welded.merged;
+  return to_input(std::move(r), k, prepared.weld_map);
 }
 
 CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const CompareOptions& o) {
   validate(o);
+  if (o.weld) {  // both welded, then the per-vertex values back on the input's vertices
+    const WeldedMesh a = weld_vertices(reference_in), b = weld_vertices(distorted_in);
+    CompareOptions plain = o;
+    plain.weld = false;
+    CompareResult r = to_input(compare(a.mesh, b.mesh, plain), 0, a.map);
+    r.welded_reference = a.merged;
+    r.welded_distorted = b.merged;
+    return r;
+  }
   // Far from unit size: the pair is computed scaled by a power of two (exact).
   const int k = detail::normalising_exponent(reference_in);
   detail::check_relative_size(distorted_in, k);
-  if (k != 0) return unscaled(compare(detail::scaled(reference_in, k), detail::scaled(distorted_in, k), o), k);
+  if (k != 0) return to_input(compare(detail::scaled(reference_in, k), detail::scaled(distorted_in, k), o), k, {});
   const auto start = Clock::now();
   std::vector<std::string> cleaning;
   Mesh ref_copy, dist_copy;
@@ -302,14 +347,24 @@ CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& d
   // Eq. 2-4.
   t = Clock::now();
   res.ltpdm = local_perceptual_distances(distorted, prepared.field, dist_field, matches, prepared.weight,
-                                         prepared.epsilon, prepared.used);
+                                         prepared.epsilon, prepared.used, o.details ? &res.ltd : nullptr);
+  if (o.details) {
+    res.rw_gamma = prepared.rw_gamma;
+    res.rw_kappa = prepared.rw_kappa;
+    res.distance.resize(matches.size());
+    for (std::size_t i = 0; i < matches.size(); ++i)
+      res.distance[i] = std::isfinite(matches[i].distance) ? matches[i].distance : 0.0;
+  }
   res.seconds.distance = since(t);
 
   // Sec. 4.1: the vertices the self-comparison found take their neighbours' median.
   if (!prepared.misprojected.empty()) {
     res.misprojected = static_cast<std::size_t>(
         std::accumulate(prepared.misprojected.begin(), prepared.misprojected.end(), std::size_t{0}));
-    if (res.misprojected > 0) res.ltpdm = median_fill(res.ltpdm, prepared.misprojected, prepared.adjacency);
+    if (res.misprojected > 0) {
+      res.ltpdm = median_fill(res.ltpdm, prepared.misprojected, prepared.adjacency);
+      if (!res.ltd.empty()) res.ltd = median_fill(res.ltd, prepared.misprojected, prepared.adjacency);
+    }
   }
 
   // Eq. 6 and 7.

@@ -89,11 +89,12 @@ std::vector<double> local_perceptual_distances(const Mesh& distorted, const Curv
                                                const CurvatureField& distorted_field,
                                                std::span<const SurfacePoint> matches,
                                                std::span<const double> weight, double epsilon,
-                                               std::span<const std::uint8_t> active) {
+                                               std::span<const std::uint8_t> active, std::vector<double>* unweighted) {
   const std::size_t nv = reference_field.size();
   constexpr std::size_t kBlock = kPairs / 3;
   const std::size_t blocks = (nv + kBlock - 1) / kBlock;
   std::vector<double> out(nv, 0.0);
+  if (unweighted) unweighted->assign(nv, 0.0);
 #pragma omp parallel
   {
     TensorPairs P;
@@ -118,6 +119,7 @@ std::vector<double> local_perceptual_distances(const Mesh& distorted, const Curv
         for (int k = 0; k < 3; ++k)
           if (matches[i].bary[k] != 0) sum += matches[i].bary[k] * ltd[n++];
         out[i] = weight[i] * sum;
+        if (unweighted) (*unweighted)[i] = sum;
       }
     }
   }

@@ -13,6 +13,7 @@
 #include "tpdm/distortion.hpp"
 #include "tpdm/error.hpp"
 #include "tpdm/io.hpp"
+#include "tpdm/matching.hpp"
 #include "tpdm/parallel.hpp"
 #include "tpdm/psychometric.hpp"
 #include "tpdm/statistics.hpp"
@@ -451,4 +452,62 @@ TEST(Metric, IdentityIsZeroWithCoincidentVerticesFinsAndComponents) {
   for (const Vec3& p : other.points) seam.points.push_back(p + shift);
   for (const Triangle& t : other.triangles) seam.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   expect_zero(seam, "seam, fin and touching component");
+}
+
+TEST(Metric, DetailsAreThePiecesOfLtpdmAndChangeNothing) {
+  const Mesh& ref = bimba();
+  NoiseOptions no;
+  no.amplitude = 0.002;
+  const Mesh dist = add_noise(ref, no);
+  CompareOptions o;
+  o.details = true;
+  const CompareResult plain = compare(ref, dist), detailed = compare(ref, dist, o);
+  EXPECT_EQ(plain.tpdm, detailed.tpdm);
+  EXPECT_TRUE(plain.ltd.empty() && plain.distance.empty());
+  ASSERT_EQ(detailed.ltd.size(), ref.points.size());
+  const SurfaceIndex index(dist);
+  for (std::size_t i = 0; i < ref.points.size(); i += 37) {
+    EXPECT_EQ(detailed.ltpdm[i], detailed.rw_gamma[i] * detailed.rw_kappa[i] * detailed.ltd[i]) << i;
+    EXPECT_EQ(detailed.distance[i], index.closest(ref.points[i]).distance) << i;
+  }
+  const PreparedReference prepared(ref, o);
+  const CompareResult again = compare(prepared, dist);
+  EXPECT_EQ(again.ltd, detailed.ltd);
+  EXPECT_EQ(again.distance, detailed.distance);
+}
+
+TEST(Metric, WeldMergesCoincidentVerticesAndMapsBack) {
+  // The icosphere as a triangle soup (every vertex three to six times):
+  // welded, it is the icosphere again, and each soup vertex gets the value of
+  // the vertex it was merged into.
+  const Mesh sphere = test::icosphere(1.0, 3);
+  NoiseOptions no;
+  no.amplitude = 0.003;
+  const Mesh noisy = add_noise(sphere, no);
+  auto soup_of = [&](const Mesh& m) {
+    Mesh s;
+    for (const Triangle& t : m.triangles) {
+      const Index base = static_cast<Index>(s.points.size());
+      for (Index v : t) s.points.push_back(m.points[v]);
+      s.triangles.push_back({base, base + 1, base + 2});
+    }
+    return s;
+  };
+  const Mesh soup = soup_of(sphere), noisy_soup = soup_of(noisy);
+  const WeldedMesh w = weld_vertices(soup);
+  EXPECT_EQ(w.mesh.points.size(), sphere.points.size());
+  EXPECT_EQ(w.merged, soup.points.size() - sphere.points.size());
+  CompareOptions o;
+  o.weld = true;
+  const CompareResult welded = compare(soup, noisy_soup, o);
+  const CompareResult direct = compare(w.mesh, weld_vertices(noisy_soup).mesh);
+  EXPECT_EQ(welded.tpdm, direct.tpdm);
+  EXPECT_GT(welded.tpdm, 0.0);
+  EXPECT_EQ(welded.welded_reference, w.merged);
+  ASSERT_EQ(welded.ltpdm.size(), soup.points.size());
+  for (std::size_t v = 0; v < soup.points.size(); ++v) ASSERT_EQ(welded.ltpdm[v], direct.ltpdm[w.map[v]]) << v;
+  const PreparedReference prepared(soup, o);
+  EXPECT_EQ(compare(prepared, noisy_soup).ltpdm, welded.ltpdm);
+  // Without welding the soup has no dihedral angle at all: another (flat) metric.
+  EXPECT_NE(compare(soup, noisy_soup).tpdm, welded.tpdm);
 }

@@ -28,11 +28,17 @@ struct CompareOptions {
   double score_b = 11.47;             // eq. 7
   bool fix_components = true;         // Sec. 4.1: median fill of misprojected vertices
   double local_percentile = 95;       // Sec. 4.2: percentile of LTPDM reported as ltpdm_p95
+  bool weld = false;                  // merge coincident vertices of both meshes first (Metro's -L)
+  bool details = false;               // also keep the per-vertex LTD, weights and distances
   // Called as each stage starts (stage index from 0, of `count`); may be empty.
   std::function<void(const char* stage, int index, int count)> progress;
 };
 
-// Throws tpdm::Error (usage) naming the first option out of its range.
+// Throws tpdm::Error (usage) naming the first option out of its range, with
+// the range: radius_ratio in (0, 0.25], epsilon_ratio in [0, 100],
+// anisotropy_threshold in [0, 1], 0 <= weight_min <= weight_max <= 1e6,
+// 0 <= low_percentile < high_percentile <= 100, minkowski_p in [1, 100],
+// |score_a|, |score_b| <= 1e6, local_percentile in [0, 100].
 void validate(const CompareOptions& options);
 
 struct StageSeconds {
@@ -56,6 +62,12 @@ struct CompareResult {
   double epsilon = 0;         // absolute eps of eq. 3 and 5
   double mean_ball_vertices = 0;   // average vertices per ball on the reference
   std::size_t misprojected = 0;    // vertices repaired by the component fix
+  std::size_t welded_reference = 0, welded_distorted = 0;  // vertices merged by CompareOptions::weld
+  // With CompareOptions::details, per reference vertex (0 for unreferenced ones):
+  std::vector<double> ltd;         // eq. 2 before the weight: sum_k b_k LTD(v_i, v'_k)
+  std::vector<double> rw_gamma;    // eq. 4's weights (their product weighs ltd into ltpdm)
+  std::vector<double> rw_kappa;
+  std::vector<double> distance;    // to the matched point of the distorted surface (Sec. 3.1)
   std::vector<std::string> warnings;
   StageSeconds seconds;
   double total_seconds = 0;
@@ -87,6 +99,9 @@ struct PreparedReference {
   CurvatureField field;
   double radius = 0, epsilon = 0, mean_ball_vertices = 0;
   std::vector<double> weight;               // eq. 4-5
+  std::vector<double> rw_gamma, rw_kappa;   // its factors (kept with CompareOptions::details)
+  std::vector<Index> weld_map;              // with CompareOptions::weld: input vertex -> mesh() vertex
+  std::size_t welded = 0;                   // input vertices merged
   std::vector<std::uint8_t> misprojected;   // Sec. 4.1 (empty: not needed)
   std::vector<double> vertex_area;          // eq. 6
   StageSeconds seconds;                     // the reference's stages
@@ -96,7 +111,7 @@ struct PreparedReference {
   // A reference without degenerate triangles, within unit scale, and its connectivity.
   PreparedReference(const Mesh& clean_reference, Adjacency adjacency, const CompareOptions& options);
   void finish();
-  Mesh scaled_, cleaned_;
+  Mesh welded_, scaled_, cleaned_;
   const Mesh* source_ = nullptr;
 };
 

@@ -62,6 +62,16 @@ bool is_degenerate(const Mesh& mesh, const Triangle& t);
 std::size_t drop_degenerate_triangles(Mesh& mesh);
 std::size_t count_degenerate_triangles(const Mesh& mesh);
 
+// Vertices with the same coordinates merged into one (as Metro's -L): the
+// mesh with the first of each group kept, in order, and for every input
+// vertex the index of the vertex it became.
+struct WeldedMesh {
+  Mesh mesh;
+  std::vector<Index> map;   // input vertex -> welded vertex
+  std::size_t merged = 0;   // input vertices merged into another
+};
+WeldedMesh weld_vertices(const Mesh& mesh);
+
 // (p1 - p0) x (p2 - p0): twice the area times the unit normal.
 inline Vec3 area_vector(const Mesh& mesh, const Triangle& t) {
   const Vec3& a = mesh.points[t[0]];

@@ -32,10 +32,12 @@ Principal principal_at(const CurvatureField& field, Index v);
 
 // Eq. 2 with eq. 4: LTPDM_i = sum_k b_k * weight_i * LTD(v_i, v'_k) for each
 // active reference vertex i (others get 0). `weight` is RW_gamma * RW_kappa.
+// `unweighted`, when given, gets sum_k b_k LTD(v_i, v'_k) (eq. 2 before eq. 4).
 std::vector<double> local_perceptual_distances(const Mesh& distorted, const CurvatureField& reference_field,
                                                const CurvatureField& distorted_field,
                                                std::span<const SurfacePoint> matches,
                                                std::span<const double> weight, double epsilon,
-                                               std::span<const std::uint8_t> active);
+                                               std::span<const std::uint8_t> active,
+                                               std::vector<double>* unweighted = nullptr);
 
 }  // namespace tpdm
