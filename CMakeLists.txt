@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(tpdm VERSION 0.1.0 LANGUAGES CXX)
+project(tpdm VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -51,7 +51,11 @@ add_library(tpdm
   src/applications.cpp
   src/surface_distance.cpp
   src/validation.cpp
+  src/metrics.cpp
+  src/csv.cpp
+  src/batch.cpp
   src/evaluation.cpp
+  src/records.cpp
   src/parallel.cpp
   src/huge_pages.cpp
   src/memory_check.cpp
@@ -61,7 +65,8 @@ target_include_directories(tpdm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(tpdm
   PUBLIC Eigen3::Eigen
-  PRIVATE embree FastFloat::fast_float OpenMP::OpenMP_CXX meshoptimizer::meshoptimizer)
+  PRIVATE embree FastFloat::fast_float OpenMP::OpenMP_CXX meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
+target_compile_definitions(tpdm PRIVATE TPDM_VERSION="${PROJECT_VERSION}")
 target_include_directories(tpdm PRIVATE ${EMBREE_INCLUDE_DIRS})
 # errno is never read: sqrt compiles to one instruction; floating-point traps are
 # never enabled: selections without branches vectorise. Neither changes a value.
@@ -69,7 +74,19 @@ target_include_directories(tpdm PRIVATE ${EMBREE_INCLUDE_DIRS})
 # clone of a kernel gives the bits of the scalar code.
 target_compile_options(tpdm PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno -fno-trapping-math -ffp-contract=off)
 
-add_executable(tpdm_cli apps/tpdm.cpp apps/commands.cpp)
+add_executable(tpdm_cli
+  apps/main.cpp
+  apps/cli.cpp
+  apps/pair_jobs.cpp
+  apps/compare_command.cpp
+  apps/curvature_command.cpp
+  apps/degrade_command.cpp
+  apps/quantization_command.cpp
+  apps/calibrate_command.cpp
+  apps/batch_command.cpp
+  apps/eval_command.cpp
+  apps/demo_command.cpp
+)
 set_target_properties(tpdm_cli PROPERTIES OUTPUT_NAME tpdm)
 target_link_libraries(tpdm_cli PRIVATE tpdm CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(tpdm_cli PRIVATE -Wall -Wextra)

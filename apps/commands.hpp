@@ -1,95 +1,22 @@
-// The sub-commands of the `tpdm` program: thin layers over the library.
+// The sub-commands of `tpdm`: each adds itself to the application and
+// returns what runs it once the command line is parsed. One file each.
 #pragma once
 
-#include <optional>
-#include <string>
-#include <vector>
+#include <functional>
 
-#include "tpdm/applications.hpp"
-#include "tpdm/compare.hpp"
-#include "tpdm/distortion.hpp"
-#include "tpdm/evaluation.hpp"
+#include "cli.hpp"
 
 namespace tpdm::app {
 
-struct Common {
-  int threads = 0;
-  bool quiet = false;
-};
+using Runner = std::function<int()>;
 
-struct CompareArgs {
-  std::string reference, distorted;
-  std::string metrics = "tpdm";
-  SamplingOptions sampling;
-  bool json = false;
-  std::string map;
-  std::vector<double> map_range;  // empty or {lo, hi}
-  CompareOptions options;
-};
-
-struct CurvatureArgs {
-  std::string mesh;
-  std::string csv;  // empty: standard output
-  CompareOptions options;  // radius ratio, box and border compensation are used
-};
-
-struct DemoArgs {
-  std::string mesh;     // empty: the Bimba model shipped with tpdm
-  std::string out_dir;  // empty: write nothing
-  double amplitude = 0.0025;
-  bool json = false;
-};
-
-int run_compare(const CompareArgs& args, const Common& common);
-int run_curvature(const CurvatureArgs& args, const Common& common);
-int run_demo(const DemoArgs& args, const Common& common);
-
-// Prints the read report's warnings on stderr unless quiet.
-void print_warnings(const std::vector<std::string>& warnings, const Common& common);
-
-}  // namespace tpdm::app
-
-namespace tpdm::app {
-
-struct DegradeArgs {
-  std::string input, output;
-  std::vector<DistortionStep> steps;  // in the order given
-  bool ascii = false;
-};
-
-struct QuantizationArgs {
-  std::string mesh;
-  QuantizationOptions options;
-  std::string csv;   // path, or "-" for stdout
-  bool json = false;
-};
-
-struct CalibrateArgs {
-  std::string reference;
-  CalibrationOptions options;
-  std::string out;
-  bool json = false;
-};
-
-int run_degrade(const DegradeArgs& args, const Common& common);
-int run_quantization(const QuantizationArgs& args, const Common& common);
-int run_calibrate(const CalibrateArgs& args, const Common& common);
-
-}  // namespace tpdm::app
-
-namespace tpdm::app {
-
-struct EvalArgs {
-  std::string manifest;
-  std::string metrics = "tpdm";
-  FitMode fit = FitMode::fitted;
-  Overall overall = Overall::pooled;
-  std::string csv;
-  bool json = false;
-  CompareOptions options;
-  SamplingOptions sampling;
-};
-
-int run_eval(const EvalArgs& args, const Common& common);
+Runner add_compare(CLI::App& app, Context& ctx);       // compare_command.cpp
+Runner add_curvature(CLI::App& app, Context& ctx);     // curvature_command.cpp
+Runner add_degrade(CLI::App& app, Context& ctx);       // degrade_command.cpp
+Runner add_quantization(CLI::App& app, Context& ctx);  // quantization_command.cpp
+Runner add_calibrate(CLI::App& app, Context& ctx);     // calibrate_command.cpp
+Runner add_batch(CLI::App& app, Context& ctx);         // batch_command.cpp
+Runner add_eval(CLI::App& app, Context& ctx);          // eval_command.cpp
+Runner add_demo(CLI::App& app, Context& ctx);          // demo_command.cpp
 
 }  // namespace tpdm::app

@@ -9,6 +9,7 @@
 #include <memory>
 #include <numeric>
 #include <sstream>
+#include <limits>
 
 #include "tpdm/error.hpp"
 #include "tpdm/io.hpp"
@@ -17,20 +18,6 @@
 namespace tpdm {
 
 namespace {
-
-std::string trim(std::string s) {
-  const auto b = s.find_first_not_of(" \t\r\"");
-  const auto e = s.find_last_not_of(" \t\r\"");
-  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string item;
-  while (std::getline(in, item, ',')) out.push_back(trim(item));
-  return out;
-}
 
 // Inverse of the normal CDF by bisection (only for starting points).
 double normal_quantile(double p) {
@@ -44,124 +31,51 @@ double normal_quantile(double p) {
 
 }  // namespace
 
-std::vector<ManifestRow> read_manifest(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, 0, "cannot open manifest");
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  std::vector<ManifestRow> rows;
-  std::string line;
-  std::size_t number = 0;
-  std::vector<int> column(4, -1);
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++number;
-    if (trim(line).empty() || trim(line)[0] == '#') continue;
-    const std::vector<std::string> f = split_csv(line);
-    if (!header) {
-      const char* names[4] = {"model", "reference", "distorted", "mos"};
-      for (std::size_t i = 0; i < f.size(); ++i)
-        for (int k = 0; k < 4; ++k)
-          if (f[i] == names[k]) column[k] = static_cast<int>(i);
-      for (int k = 0; k < 4; ++k)
-        if (column[k] < 0) throw_input_error(path, number, std::string("manifest header lacks column '") + names[k] + "'");
-      header = true;
-      continue;
-    }
-    const int needed = *std::max_element(column.begin(), column.end());
-    if (static_cast<int>(f.size()) <= needed)
-      throw_input_error(path, number, "expected " + std::to_string(needed + 1) + " columns, found " + std::to_string(f.size()));
+Manifest read_manifest(const std::string& path) {
+  const PairTable t = read_pair_table(path, {"model", "mos"});
+  Manifest m;
+  m.extra_columns = t.extra_columns;
+  const auto at = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(t.extra_columns.begin(), t.extra_columns.end(), name) - t.extra_columns.begin());
+  };
+  const std::size_t model = at("model"), mos = at("mos");
+  for (const PairRow& p : t.rows) {
     ManifestRow r;
-    r.model = f[column[0]];
-    auto resolve = [&](const std::string& p) {
-      const std::filesystem::path q(p);
-      return (q.is_absolute() ? q : base / q).lexically_normal().string();
-    };
-    r.reference = resolve(f[column[1]]);
-    r.distorted = resolve(f[column[2]]);
+    r.pair = p;
+    r.model = p.extra[model];
+    const std::string& text = p.extra[mos];
     try {
       std::size_t used = 0;
-      r.mos = std::stod(f[column[3]], &used);
-      if (used != f[column[3]].size() || !std::isfinite(r.mos)) throw std::invalid_argument("mos");
+      r.mos = std::stod(text, &used);
+      if (used != text.size() || !std::isfinite(r.mos)) throw std::invalid_argument("mos");
     } catch (const std::exception&) {
-      throw_input_error(path, number, "mos is not a number: '" + f[column[3]] + "'");
+      throw_input_error(path, p.line, "mos is not a number: '" + text.substr(0, 40) + "'");
     }
-    r.line = number;
-    rows.push_back(r);
+    m.rows.push_back(std::move(r));
   }
-  if (!header) throw_input_error(path, 0, "empty manifest: no header 'model,reference,distorted,mos'");
-  if (rows.empty()) throw_input_error(path, 0, "empty manifest: no rows");
-  return rows;
+  return m;
 }
 
-const char* metric_name(MetricKind m) {
-  switch (m) {
-    case MetricKind::tpdm: return "tpdm";
-    case MetricKind::hausdorff: return "hausdorff";
-    case MetricKind::rms: return "rms";
+std::map<MetricKind, double> evaluated_values(const PairResult& r, const std::vector<MetricKind>& metrics) {
+  std::map<MetricKind, double> v;
+  if (!r.error.empty()) return v;
+  if (wants(metrics, MetricKind::tpdm) && r.tpdm) v[MetricKind::tpdm] = r.tpdm->tpdm;
+  if (r.distances) {
+    if (wants(metrics, MetricKind::hausdorff)) v[MetricKind::hausdorff] = r.distances->hausdorff / r.distances->diagonal;
+    if (wants(metrics, MetricKind::rms)) v[MetricKind::rms] = r.distances->mrms / r.distances->diagonal;
   }
-  return "?";
+  return v;
 }
 
-std::vector<MetricKind> parse_metrics(const std::string& list) {
-  std::vector<MetricKind> out;
-  std::stringstream in(list);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    item = trim(item);
-    MetricKind m;
-    if (item == "tpdm") m = MetricKind::tpdm;
-    else if (item == "hausdorff" || item == "hd") m = MetricKind::hausdorff;
-    else if (item == "rms") m = MetricKind::rms;
-    else throw Error(ErrorCode::usage, "unknown metric '" + item + "' (expected tpdm, hausdorff, rms)");
-    if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
-  }
-  if (out.empty()) throw Error(ErrorCode::usage, "no metric given");
-  return out;
-}
-
-std::vector<EvaluatedRow> evaluate_manifest(const std::vector<ManifestRow>& rows, const EvaluationOptions& o,
-                                            const std::function<void(std::size_t, std::size_t, const ManifestRow&)>& progress) {
-  // Rows are taken grouped by reference (in order of first appearance), so
-  // that each reference is read and prepared (curvature, roughness, Sec. 4.1)
-  // once and only one is held at a time; the results keep the manifest's order.
-  std::map<std::string, std::size_t> first;
-  for (std::size_t i = 0; i < rows.size(); ++i) first.emplace(rows[i].reference, i);
-  std::vector<std::size_t> order(rows.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    return first[rows[x].reference] < first[rows[y].reference];
-  });
-  const bool tpdm = std::find(o.metrics.begin(), o.metrics.end(), MetricKind::tpdm) != o.metrics.end();
-  const bool geometric = std::find(o.metrics.begin(), o.metrics.end(), MetricKind::hausdorff) != o.metrics.end() ||
-                         std::find(o.metrics.begin(), o.metrics.end(), MetricKind::rms) != o.metrics.end();
-  std::string current;
-  std::unique_ptr<const Mesh> ref;
-  std::unique_ptr<const PreparedReference> prepared;
-  std::vector<EvaluatedRow> out(rows.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const ManifestRow& row = rows[order[k]];
-    if (progress) progress(k, rows.size(), row);
-    EvaluatedRow& e = out[order[k]];
-    e.row = row;
-    try {
-      if (!ref || current != row.reference) {
-        prepared.reset();
-        ref.reset();
-        current = row.reference;
-        ref = std::make_unique<const Mesh>(read_mesh(row.reference));
-      }
-      if (tpdm && !prepared) prepared = std::make_unique<const PreparedReference>(*ref, o.metric);
-      const Mesh dist = read_mesh(row.distorted);
-      if (tpdm) e.value[MetricKind::tpdm] = compare(*prepared, dist).tpdm;
-      if (geometric) {
-        const SurfaceDistance d = surface_distance(*ref, dist, o.sampling);
-        e.value[MetricKind::hausdorff] = d.hausdorff / d.diagonal;
-        e.value[MetricKind::rms] = d.mrms / d.diagonal;
-      }
-    } catch (const Error& err) {
-      e.error = err.what();
-      e.value.clear();
-    }
+std::vector<EvaluatedRow> evaluate_manifest(const Manifest& manifest, const PairOptions& options, const PairRun& run) {
+  std::vector<PairRow> pairs;
+  for (const ManifestRow& r : manifest.rows) pairs.push_back(r.pair);
+  std::vector<PairResult> results = run_pairs(pairs, options, run);
+  std::vector<EvaluatedRow> out(manifest.rows.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].row = manifest.rows[i];
+    out[i].value = evaluated_values(results[i], options.metrics);
+    out[i].result = std::move(results[i]);
   }
   return out;
 }
@@ -172,7 +86,7 @@ CorrelationTable correlation_table(const std::vector<EvaluatedRow>& rows, const 
   t.metrics = metrics;
   std::vector<const EvaluatedRow*> good;
   for (const EvaluatedRow& r : rows) {
-    if (!r.error.empty()) {
+    if (!r.result.error.empty()) {
       ++t.skipped;
       continue;
     }
@@ -199,8 +113,9 @@ CorrelationTable correlation_table(const std::vector<EvaluatedRow>& rows, const 
     fitted = x;
     if (fit == FitMode::paper && m == MetricKind::tpdm) {
       for (double& v : fitted) v = psychometric_score(v, mo.score_a, mo.score_b);
-    } else if (fit != FitMode::none) {
-      // Start from the probit regression, then Levenberg-Marquardt.
+    } else if (fit != FitMode::none && x.size() >= 2 && hi > lo) {
+      // Start from the probit regression, then Levenberg-Marquardt (a fit
+      // needs two rows and a MOS that varies; else the correlations are undefined).
       std::vector<double> z;
       for (double v : y) z.push_back(normal_quantile(std::clamp(v, 0.02, 0.98)));
       double mx = 0, mz = 0, sxz = 0, sxx = 0;
@@ -227,12 +142,17 @@ CorrelationTable correlation_table(const std::vector<EvaluatedRow>& rows, const 
     if (overall == Overall::pooled) {
       t.overall[mi] = correlate(nullptr);
     } else {
+      // The mean over the models where each correlation is defined (NaN when none is).
       Correlation c;
+      std::size_t np = 0, ns = 0;
       for (std::size_t k = 0; k < t.models.size(); ++k) {
-        c.plcc += t.cells[k][mi].plcc / static_cast<double>(t.models.size());
-        c.srocc += t.cells[k][mi].srocc / static_cast<double>(t.models.size());
-        c.n += t.cells[k][mi].n;
+        const Correlation& m = t.cells[k][mi];
+        if (!std::isnan(m.plcc)) c.plcc += m.plcc, ++np;
+        if (!std::isnan(m.srocc)) c.srocc += m.srocc, ++ns;
+        c.n += m.n;
       }
+      c.plcc = np ? c.plcc / static_cast<double>(np) : std::numeric_limits<double>::quiet_NaN();
+      c.srocc = ns ? c.srocc / static_cast<double>(ns) : std::numeric_limits<double>::quiet_NaN();
       t.overall[mi] = c;
     }
   }

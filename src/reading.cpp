@@ -275,10 +275,10 @@ std::string read_stream(int fd, const std::string& name, std::size_t limit) {
   return bytes;
 }
 
-// The format of `name`: the option, else the extension, else the first bytes.
+// The format of `name`: its extension, else the option, else the first bytes.
 MeshFormat format_of(const std::string& name, std::string_view bytes, const ReadOptions& options) {
-  if (options.format) return *options.format;
   if (const auto f = format_from_extension(name)) return *f;
+  if (options.format) return *options.format;
   try {
     return detail::detect_format(bytes, name);
   } catch (const Error&) {

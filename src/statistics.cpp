@@ -6,6 +6,11 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Core>
+#include <limits>
+
+#include "ordered_sum.hpp"
+
 namespace tpdm {
 
 namespace {
@@ -116,6 +121,46 @@ double median_in_place(std::span<double> values) {
   const double upper = *mid;
   const double lower = *std::max_element(values.begin(), mid);
   return 0.5 * (lower + upper);
+}
+
+}  // namespace tpdm
+
+namespace tpdm {
+
+Summary summarize(std::span<const double> values, std::span<const std::uint8_t> mask, int bins) {
+  Summary s;
+  auto in = [&](std::size_t i) { return mask.empty() || mask[i]; };
+  // x: sum, y: count; then the squared deviations, in fixed blocks (ordered_sum).
+  const Eigen::Vector2d sum = ordered_sum(values.size(), Eigen::Vector2d(0, 0), [&](Eigen::Vector2d& a, std::size_t i) {
+    if (in(i)) a += Eigen::Vector2d(values[i], 1.0);
+  });
+  s.count = static_cast<std::size_t>(sum[1]);
+  if (s.count == 0) return s;
+  s.mean = sum[0] / sum[1];
+  const double var = ordered_sum(values.size(), 0.0, [&](double& a, std::size_t i) {
+    if (in(i)) a += (values[i] - s.mean) * (values[i] - s.mean);
+  });
+  s.std = std::sqrt(var / sum[1]);
+  s.min = std::numeric_limits<double>::infinity();
+  s.max = -s.min;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (in(i)) {
+      s.min = std::min(s.min, values[i]);
+      s.max = std::max(s.max, values[i]);
+    }
+  for (int k = 0; k < 6; ++k) s.percentiles[k] = percentile(values, Summary::kPercentiles[k], mask);
+  const int n = s.max > s.min ? std::max(1, bins) : 1;
+  s.edges.resize(static_cast<std::size_t>(n) + 1);
+  for (int k = 0; k <= n; ++k) s.edges[static_cast<std::size_t>(k)] = s.min + (s.max - s.min) * k / n;
+  s.edges.back() = s.max;
+  s.counts.assign(static_cast<std::size_t>(n), 0);
+  const double width = (s.max - s.min) / n;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!in(i)) continue;
+    const int b = width > 0 ? static_cast<int>((values[i] - s.min) / width) : 0;
+    ++s.counts[static_cast<std::size_t>(std::clamp(b, 0, n - 1))];
+  }
+  return s;
 }
 
 }  // namespace tpdm

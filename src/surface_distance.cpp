@@ -92,4 +92,19 @@ SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const SamplingOpt
   return r;
 }
 
+std::vector<double> vertex_distances(const Mesh& from, const Mesh& to) {
+  if (const int k = detail::normalising_exponent(from); k != 0) {
+    detail::check_relative_size(to, k);
+    std::vector<double> d = vertex_distances(detail::scaled(from, k), detail::scaled(to, k));
+    for (double& x : d) x = std::ldexp(x, k);
+    return d;
+  }
+  const SurfaceIndex index(to);
+  const std::vector<std::uint8_t> used = referenced_vertices(from);
+  const SurfacePoints p = project_points(index, from.points, used);
+  std::vector<double> d(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) d[i] = used[i] && std::isfinite(p[i].distance) ? p[i].distance : 0.0;
+  return d;
+}
+
 }  // namespace tpdm

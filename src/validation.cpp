@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <limits>
 #include <numeric>
 
 #include "tpdm/error.hpp"
@@ -57,7 +58,7 @@ PsychometricFit fit_psychometric(std::span<const double> x, std::span<const doub
 
 double pearson(std::span<const double> x, std::span<const double> y) {
   const std::size_t n = std::min(x.size(), y.size());
-  if (n < 2) return 0;
+  if (n < 2) return std::numeric_limits<double>::quiet_NaN();
   double mx = 0, my = 0;
   for (std::size_t i = 0; i < n; ++i) {
     mx += x[i];
@@ -71,7 +72,7 @@ double pearson(std::span<const double> x, std::span<const double> y) {
     sxx += (x[i] - mx) * (x[i] - mx);
     syy += (y[i] - my) * (y[i] - my);
   }
-  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::vector<double> average_ranks(std::span<const double> x) {

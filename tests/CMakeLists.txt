@@ -9,7 +9,16 @@ add_executable(tpdm_tests
   test_matching.cpp
   test_roughness.cpp
   test_metric.cpp
-  test_command.cpp
+  test_main.cpp
+  test_output.cpp
+  test_compare_command.cpp
+  test_curvature_command.cpp
+  test_degrade_command.cpp
+  test_quantization_command.cpp
+  test_calibrate_command.cpp
+  test_batch_command.cpp
+  test_eval_command.cpp
+  test_demo_command.cpp
   test_distortion.cpp
   test_validation.cpp
 )

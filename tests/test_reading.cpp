@@ -539,6 +539,8 @@ TEST(Reading, FormatFromTheFirstBytes) {
     ReadOptions forced;
     forced.format = format_from_path(named);
     expect_same(read_mesh(bare, nullptr, forced), a);
+    forced.format = MeshFormat::off == *forced.format ? MeshFormat::obj : MeshFormat::off;
+    expect_same(read_mesh(named, nullptr, forced), a);  // a known extension wins
   }
   EXPECT_EQ(parse_format_name("PLY"), MeshFormat::ply);
   EXPECT_FALSE(parse_format_name("xyz"));

@@ -94,7 +94,9 @@ TEST(Statistics, PearsonAndSpearmanOnHandComputedData) {
   EXPECT_DOUBLE_EQ(spearman(x, e), 1.0);
   const std::vector<double> r = {5, 4, 3, 2, 1};
   EXPECT_DOUBLE_EQ(spearman(x, r), -1.0);
-  EXPECT_EQ(pearson(x, std::vector<double>(5, 1.0)), 0.0);
+  // Undefined correlations are NaN, never 0: a constant column, fewer than 2 values.
+  EXPECT_TRUE(std::isnan(pearson(x, std::vector<double>(5, 1.0))));
+  EXPECT_TRUE(std::isnan(spearman(std::vector<double>{1.0}, std::vector<double>{2.0})));
 }
 
 TEST(Statistics, PsychometricFitRecoversItsParameters) {
@@ -145,20 +147,21 @@ TEST(Evaluation, SyntheticManifestEndToEnd) {
   }
   manifest += "bimba,bimba.ply,missing.ply,1.0\n";  // reported and skipped
   const std::string path = dir.write("synthetic.csv", manifest);
-  const std::vector<ManifestRow> rows = read_manifest(path);
+  const Manifest table = read_manifest(path);
+  const std::vector<ManifestRow>& rows = table.rows;
   ASSERT_EQ(rows.size(), 9u);
-  EXPECT_EQ(rows[0].reference, dir.file("bimba.ply"));
-  EvaluationOptions eo;
+  EXPECT_EQ(rows[0].pair.reference, dir.file("bimba.ply"));
+  PairOptions eo;
   eo.metrics = {MetricKind::tpdm, MetricKind::hausdorff, MetricKind::rms};
-  const std::vector<EvaluatedRow> done = evaluate_manifest(rows, eo);
+  const std::vector<EvaluatedRow> done = evaluate_manifest(table, eo);
   ASSERT_EQ(done.size(), 9u);
-  EXPECT_FALSE(done[8].error.empty());
+  EXPECT_FALSE(done[8].result.error.empty());
   // Rows are done grouped by reference, and come back in the manifest's order;
   // the reference prepared once per model gives the bits of compare() on each pair.
-  for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(done[i].row.distorted, rows[i].distorted);
+  for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(done[i].row.pair.distorted, rows[i].pair.distorted);
   for (std::size_t i : {std::size_t{1}, std::size_t{6}})
     EXPECT_EQ(done[i].value.at(MetricKind::tpdm),
-              compare(read_mesh(rows[i].reference), read_mesh(rows[i].distorted), eo.metric).tpdm);
+              compare(read_mesh(rows[i].pair.reference), read_mesh(rows[i].pair.distorted), eo.compare).tpdm);
   const CorrelationTable t = correlation_table(done, eo.metrics, FitMode::fitted, Overall::pooled);
   EXPECT_EQ(t.skipped, 1u);
   ASSERT_EQ(t.models, (std::vector<std::string>{"bimba", "sphere"}));

@@ -4,6 +4,7 @@
 // (Fig. 8).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -34,8 +35,11 @@ struct QuantizationOptions {
   LocalScale local_scale = LocalScale::fitted;
   QuantizeGrid grid = QuantizeGrid::per_axis;
   CompareOptions metric;
+  // Called before each level (its bits, its index from 0, the count); may be empty.
+  std::function<void(int bits, int index, int count)> progress;
 };
 
+// Throws tpdm::Error (usage) unless 1 <= min_bits <= max_bits <= 40.
 QuantizationStudy quantization_study(const Mesh& mesh, const QuantizationOptions& options);
 
 enum class CalibratedDistortion { noise, taubin, quantize, simplify };
@@ -47,6 +51,8 @@ struct CalibrationOptions {
   int max_iterations = 40;
   DistortionStep base;       // the other parameters (direction, region, seed, grid, ...)
   CompareOptions metric;
+  // Called after each evaluation (its number from 1, the strength, its score); may be empty.
+  std::function<void(int evaluation, double strength, double score)> progress;
 };
 
 struct CalibrationResult {
@@ -59,7 +65,10 @@ struct CalibrationResult {
 
 // Bisection on the strength of the distortion, whose score grows
 // monotonically with it (noise amplitude, Taubin iterations) or with its
-// inverse (bits, kept ratio).
+// inverse (bits, kept ratio). Before the bisection, a target that no
+// strength can reach is a usage error that says so: at or below the score of
+// identical meshes, Phi(a), or above the score of the strongest distortion
+// in range (evaluated first).
 CalibrationResult calibrate(const Mesh& reference, const CalibrationOptions& options);
 
 }  // namespace tpdm

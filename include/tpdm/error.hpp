@@ -3,8 +3,11 @@
 #pragma once
 
 #include <cstddef>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace tpdm {
 
@@ -26,6 +29,10 @@ class Error : public std::runtime_error {
  private:
   ErrorCode code_;
 };
+
+// " (did you mean 'x'?)" for the candidate closest to `word` in edit
+// distance, when it is close enough to be a typo; "" otherwise.
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
 
 // "path:line: message" (line 0 means: no line applies).
 [[noreturn]] void throw_input_error(const std::string& path, std::size_t line,

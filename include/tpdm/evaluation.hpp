@@ -7,51 +7,49 @@
 #include <string>
 #include <vector>
 
+#include "tpdm/batch.hpp"
 #include "tpdm/compare.hpp"
+#include "tpdm/metrics.hpp"
 #include "tpdm/surface_distance.hpp"
 #include "tpdm/validation.hpp"
 
 namespace tpdm {
 
-// One row of a manifest `model,reference,distorted,mos`; paths are resolved
+// One row of a manifest: a pair table (batch.hpp) with the columns
+// `model` and `mos` besides reference and distorted; paths are resolved
 // against the manifest's folder.
 struct ManifestRow {
-  std::string model, reference, distorted;
+  PairRow pair;  // pair.extra holds every other column, model and mos included
+  std::string model;
   double mos = 0;
-  std::size_t line = 0;
+};
+struct Manifest {
+  std::vector<std::string> extra_columns;  // names of pair.extra's columns
+  std::vector<ManifestRow> rows;
 };
 
 // Throws tpdm::Error (bad_input) with the manifest's file and line.
-std::vector<ManifestRow> read_manifest(const std::string& path);
-
-enum class MetricKind { tpdm, hausdorff, rms };
-const char* metric_name(MetricKind m);
-// "tpdm,hausdorff,rms" (any subset); throws tpdm::Error (usage) on an unknown name.
-std::vector<MetricKind> parse_metrics(const std::string& list);
+Manifest read_manifest(const std::string& path);
 
 struct EvaluatedRow {
   ManifestRow row;
-  std::string error;                 // non-empty: the row could not be evaluated (reported, skipped)
+  PairResult result;                   // what the pair gave, or its error (reported, skipped)
   std::map<MetricKind, double> value;  // TPDM; Hausdorff and MRMS relative to the reference's diagonal
 };
 
-struct EvaluationOptions {
-  std::vector<MetricKind> metrics{MetricKind::tpdm};
-  CompareOptions metric;             // TPDM's options
-  SamplingOptions sampling;   // Hausdorff and RMS sampling
-};
+// Evaluates every row (run_pairs: each reference read and prepared once).
+std::vector<EvaluatedRow> evaluate_manifest(const Manifest& manifest, const PairOptions& options,
+                                            const PairRun& run = {});
 
-// Evaluates every row (each comparison uses all threads); a reference shared
-// by several rows is read once. `progress` (may be empty) gets i, n, row.
-std::vector<EvaluatedRow> evaluate_manifest(
-    const std::vector<ManifestRow>& rows, const EvaluationOptions& options,
-    const std::function<void(std::size_t, std::size_t, const ManifestRow&)>& progress = {});
+// The value eval correlates for a metric of a finished pair: TPDM, or the
+// Hausdorff distance and the MRMS relative to the reference's diagonal.
+std::map<MetricKind, double> evaluated_values(const PairResult& result, const std::vector<MetricKind>& metrics);
 
 enum class FitMode { fitted, paper, none };
 enum class Overall { pooled, per_model_average };
 
 struct Correlation {
-  double plcc = 0, srocc = 0;  // in [-1, 1]
+  double plcc = 0, srocc = 0;  // in [-1, 1]; NaN where undefined (fewer than 2 rows, a constant column)
   std::size_t n = 0;
 };
 

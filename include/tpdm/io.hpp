@@ -22,8 +22,9 @@ struct ReadReport {
 };
 
 struct ReadOptions {
-  // The format; when empty, from the extension, else from the first bytes
-  // (standard input, or a file without a known extension).
+  // The format of standard input and of files without a known extension
+  // (.off, .obj, .ply, .stl: those are read by it); when empty, the first
+  // bytes tell.
   std::optional<MeshFormat> format;
   // Pipes, devices and standard input are read through, and refused past
   // this many bytes (a link to /dev/zero would never end). Regular files

@@ -48,4 +48,9 @@ struct SurfaceDistance {
 
 SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const SamplingOptions& options = {});
 
+// The distance of every vertex of `from` to the surface `to` (0 for the
+// vertices no triangle uses): the per-vertex map of the Hausdorff distance,
+// as Metro's -c colours it.
+std::vector<double> vertex_distances(const Mesh& from, const Mesh& to);
+
 }  // namespace tpdm

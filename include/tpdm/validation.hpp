@@ -19,13 +19,14 @@ struct PsychometricFit {
 PsychometricFit fit_psychometric(std::span<const double> x, std::span<const double> y, double a0 = -1.14,
                                  double b0 = 11.47);
 
-// Pearson linear correlation; 0 when either side is constant.
+// Pearson linear correlation; NaN where it is undefined (fewer than 2
+// values, or either side constant).
 double pearson(std::span<const double> x, std::span<const double> y);
 
 // Ranks from 1, ties given the average of their ranks.
 std::vector<double> average_ranks(std::span<const double> x);
 
-// Spearman rank-order correlation: Pearson of the average ranks.
+// Spearman rank-order correlation: Pearson of the average ranks (NaN where undefined).
 double spearman(std::span<const double> x, std::span<const double> y);
 
 }  // namespace tpdm

@@ -1,0 +1,183 @@
+// Many pairs, each reference prepared once (batch.hpp).
+#include "tpdm/batch.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <numeric>
+
+#include "csv.hpp"
+#include "tpdm/error.hpp"
+#include "tpdm/io.hpp"
+#include "tpdm/mesh.hpp"
+
+namespace tpdm {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string read_text(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw_input_error(path, 0, "cannot open file (missing or unreadable)");
+  std::string text;
+  char buffer[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
+    text.append(buffer, n);
+    if (text.size() > (std::size_t{1} << 30)) {
+      std::fclose(f);
+      throw_input_error(path, 0, "table larger than 1 GB");
+    }
+  }
+  const bool failed = std::ferror(f);
+  std::fclose(f);
+  if (failed) throw_input_error(path, 0, "read error (is it a directory?)");
+  return text;
+}
+
+MeshInfo info(const std::string& file, const Mesh& m) { return {file, m.vertex_count(), m.triangle_count()}; }
+
+void add_unique(std::vector<std::string>& to, const std::vector<std::string>& from) {
+  for (const std::string& w : from)
+    if (std::find(to.begin(), to.end(), w) == to.end()) to.push_back(w);
+}
+
+}  // namespace
+
+PairTable read_pair_table(const std::string& path, const std::vector<std::string>& required) {
+  const std::vector<detail::CsvLine> lines = detail::parse_csv(read_text(path), path);
+  if (lines.empty()) throw_input_error(path, 0, "empty table: no header");
+  const std::vector<std::string>& header = lines[0].fields;
+  std::vector<std::string> needed = {"reference", "distorted"};
+  needed.insert(needed.end(), required.begin(), required.end());
+  std::vector<int> column(needed.size(), -1);
+  for (std::size_t k = 0; k < needed.size(); ++k) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == needed[k]) column[k] = static_cast<int>(i);
+    if (column[k] < 0)
+      throw_input_error(path, lines[0].line, "header lacks column '" + needed[k] + "'" + did_you_mean(needed[k], header));
+  }
+  PairTable t;
+  std::vector<std::size_t> extra_index;
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (static_cast<int>(i) != column[0] && static_cast<int>(i) != column[1]) {
+      t.extra_columns.push_back(header[i]);
+      extra_index.push_back(i);
+    }
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  auto resolve = [&](const std::string& p) {
+    const std::filesystem::path q(p);
+    return (q.is_absolute() || base.empty() ? q : base / q).lexically_normal().string();
+  };
+  for (std::size_t r = 1; r < lines.size(); ++r) {
+    const detail::CsvLine& l = lines[r];
+    if (l.fields.size() != header.size())
+      throw_input_error(path, l.line, "expected " + std::to_string(header.size()) + " columns, found " +
+                                          std::to_string(l.fields.size()));
+    PairRow row;
+    row.reference = resolve(l.fields[static_cast<std::size_t>(column[0])]);
+    row.distorted = resolve(l.fields[static_cast<std::size_t>(column[1])]);
+    if (l.fields[static_cast<std::size_t>(column[0])].empty() || l.fields[static_cast<std::size_t>(column[1])].empty())
+      throw_input_error(path, l.line, "empty reference or distorted path");
+    for (std::size_t i : extra_index) row.extra.push_back(l.fields[i]);
+    row.line = l.line;
+    t.rows.push_back(std::move(row));
+  }
+  if (t.rows.empty()) throw_input_error(path, 0, "empty table: no rows after the header");
+  return t;
+}
+
+PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const PairOptions& o,
+                        const PreparedReference* prepared) {
+  PairResult r;
+  const auto start = Clock::now();
+  if (wants(o.metrics, MetricKind::tpdm)) {
+    r.tpdm = prepared ? compare(*prepared, distorted) : compare(reference, distorted, o.compare);
+    const std::vector<std::uint8_t> used = referenced_vertices(reference);
+    r.ltpdm_summary = summarize(r.tpdm->ltpdm, used);
+    if (!r.tpdm->distance.empty()) r.distance_summary = summarize(r.tpdm->distance, used);
+    add_unique(r.warnings, r.tpdm->warnings);
+  }
+  if (wants(o.metrics, MetricKind::hausdorff) || wants(o.metrics, MetricKind::rms))
+    r.distances = surface_distance(reference, distorted, o.sampling);
+  r.seconds = since(start);
+  return r;
+}
+
+std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOptions& o, const PairRun& run) {
+  // Grouped by reference, in the order of each reference's first row.
+  std::map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < rows.size(); ++i) first.emplace(rows[i].reference, i);
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (!run.skip || !run.skip(i)) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return first[rows[x].reference] < first[rows[y].reference];
+  });
+  const bool tpdm = wants(o.metrics, MetricKind::tpdm);
+  std::vector<PairResult> out(rows.size());
+  std::string current;
+  std::unique_ptr<Mesh> ref;
+  ReadReport ref_report;
+  std::string ref_error;
+  ErrorCode ref_code = ErrorCode::internal;
+  std::unique_ptr<const PreparedReference> prepared;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    const PairRow& row = rows[i];
+    if (run.progress) run.progress(k, order.size(), row);
+    PairResult& r = out[i];
+    const auto start = Clock::now();
+    std::unique_ptr<Mesh> dist;
+    try {
+      if (current != row.reference || (!ref && ref_error.empty())) {
+        // The next reference: the last one's memory goes first.
+        prepared.reset();
+        ref.reset();
+        ref_error.clear();
+        current = row.reference;
+        try {
+          ref = std::make_unique<Mesh>(read_mesh(row.reference, &ref_report, o.read));
+        } catch (const Error& e) {
+          ref_error = e.what();
+          ref_code = e.code();
+        }
+      }
+      if (!ref_error.empty()) throw Error(ref_code, ref_error);  // every row of a bad reference says so
+      if (tpdm && !prepared) prepared = std::make_unique<const PreparedReference>(*ref, o.compare);
+      ReadReport dist_report;
+      dist = std::make_unique<Mesh>(read_mesh(row.distorted, &dist_report, o.read));
+      PairResult c = compare_pair(*ref, *dist, o, prepared.get());
+      r = std::move(c);
+      add_unique(r.warnings, ref_report.warnings);
+      add_unique(r.warnings, dist_report.warnings);
+    } catch (const Error& e) {
+      r = PairResult{};
+      r.error = e.what();
+      r.error_code = e.code();
+    } catch (const std::bad_alloc&) {
+      r = PairResult{};
+      r.error = row.distorted + ": out of memory";
+      r.error_code = ErrorCode::insufficient_memory;
+    }
+    r.reference = info(row.reference, ref ? *ref : Mesh{});
+    r.distorted = info(row.distorted, dist ? *dist : Mesh{});
+    r.seconds = since(start);
+    if (run.done) run.done(i, r, ref.get(), dist.get());
+    if (!run.keep_per_vertex && r.tpdm) {
+      CompareResult& c = *r.tpdm;
+      for (std::vector<double>* a : {&c.ltpdm, &c.ltd, &c.rw_gamma, &c.rw_kappa, &c.distance}) {
+        a->clear();
+        a->shrink_to_fit();
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace tpdm
