@@ -11,6 +11,24 @@ endif()
 
 option(TPDM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TPDM_BUILD_BENCH "Build the benchmark program" ON)
+option(TPDM_FUZZ "Build the libFuzzer targets with clang (scripts/fuzz)" OFF)
+set(TPDM_SANITIZE "" CACHE STRING "Build with sanitizers: address (AddressSanitizer and UBSan) or thread (ThreadSanitizer)")
+
+# Sanitizer builds (scripts/test --sanitize, --race) and fuzz targets
+# (scripts/fuzz) instrument every target alike.
+if(TPDM_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(TPDM_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT TPDM_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "TPDM_SANITIZE must be address or thread")
+endif()
+if(TPDM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency is a Debian package (see scripts/setup); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -34,6 +52,7 @@ add_library(tpdm
   src/output.cpp
   src/adjacency.cpp
   src/ball_geometry.cpp
+  src/ball_walk.cpp
   src/curvature_tensor.cpp
   src/matching.cpp
   src/roughness.cpp
@@ -95,6 +114,9 @@ target_compile_definitions(tpdm_cli PRIVATE TPDM_DATA_DIR="${CMAKE_CURRENT_SOURC
 if(TPDM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TPDM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(TPDM_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

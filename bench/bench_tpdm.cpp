@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "bumpy_torus.hpp"
+#include "ball_walk.hpp"  // internal: the curvature sweep times the walk alone
 #include "tpdm/tpdm.hpp"
 
 using namespace tpdm;

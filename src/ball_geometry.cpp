@@ -1,5 +1,6 @@
 // Exact clipping of edges and triangles by the ball of eq. 1.
-#include "tpdm/ball_geometry.hpp"
+#include "clones.hpp"
+#include "ball_geometry.hpp"
 
 #include <algorithm>
 #include <array>
@@ -170,7 +171,7 @@ struct Pieces {
 // The kernel: lanes in, areas out. Clones for AVX-512, AVX2 and the baseline,
 // picked at load time: no branches, and the operations are those of the
 // scalar code in every width (no FMA), so the numbers are the same bits.
-__attribute__((target_clones("avx512f", "avx2", "default")))
+TPDM_CLONES
 void cut_kernel(std::size_t n, const double* __restrict kx, const double* __restrict ky, const double* __restrict kz,
                 const double* __restrict ix, const double* __restrict iy, const double* __restrict iz,
                 const double* __restrict jx, const double* __restrict jy, const double* __restrict jz,
@@ -226,7 +227,7 @@ void cut_kernel(std::size_t n, const double* __restrict kx, const double* __rest
 
 }  // namespace
 
-__attribute__((target_clones("avx512f", "avx2", "default")))
+TPDM_CLONES
 void exit_parameters(std::size_t n, const double* __restrict b, const double* __restrict a,
                      const double* __restrict c, double* __restrict t) {
   for (std::size_t m = 0; m < n; ++m) t[m] = exit_parameter(b[m], a[m], c[m]);

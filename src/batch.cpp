@@ -50,7 +50,12 @@ void add_unique(std::vector<std::string>& to, const std::vector<std::string>& fr
 }  // namespace
 
 PairTable read_pair_table(const std::string& path, const std::vector<std::string>& required) {
-  const std::vector<detail::CsvLine> lines = detail::parse_csv(read_text(path), path);
+  return parse_pair_table(read_text(path), path, std::filesystem::path(path).parent_path().string(), required);
+}
+
+PairTable parse_pair_table(std::string_view text, const std::string& path, const std::string& folder,
+                           const std::vector<std::string>& required) {
+  const std::vector<detail::CsvLine> lines = detail::parse_csv(text, path);
   if (lines.empty()) throw_input_error(path, 0, "empty table: no header");
   const std::vector<std::string>& header = lines[0].fields;
   std::vector<std::string> needed = {"reference", "distorted"};
@@ -69,7 +74,7 @@ PairTable read_pair_table(const std::string& path, const std::vector<std::string
       t.extra_columns.push_back(header[i]);
       extra_index.push_back(i);
     }
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  const std::filesystem::path base(folder);
   auto resolve = [&](const std::string& p) {
     const std::filesystem::path q(p);
     return (q.is_absolute() || base.empty() ? q : base / q).lexically_normal().string();

@@ -31,8 +31,9 @@ double normal_quantile(double p) {
 
 }  // namespace
 
-Manifest read_manifest(const std::string& path) {
-  const PairTable t = read_pair_table(path, {"model", "mos"});
+Manifest read_manifest(const std::string& path) { return manifest_from(read_pair_table(path, {"model", "mos"}), path); }
+
+Manifest manifest_from(const PairTable& t, const std::string& path) {
   Manifest m;
   m.extra_columns = t.extra_columns;
   const auto at = [&](const char* name) {

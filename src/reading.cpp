@@ -231,7 +231,11 @@ class MappedFile {
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;
   explicit MappedFile(int fd, std::size_t size) : size_(size) {
-    void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    // Read ahead only what fits in memory well: a larger file (or a sparse
+    // one whose header announces more than the machine holds) is read as the
+    // parser goes, so that its header can be refused at once.
+    const bool populate = size <= std::min<std::size_t>(detail::available_memory() / 2, std::size_t{8} << 30);
+    void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd, 0);
     if (p != MAP_FAILED) data_ = static_cast<const char*>(p);
   }
   ~MappedFile() {

@@ -59,7 +59,24 @@ OneSidedDistance one_sided_distance(const SurfaceSample& from, const SurfaceInde
   return d;
 }
 
-SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const SamplingOptions& o) {
+namespace {
+
+// Degenerate triangles are not surface (read_mesh drops them, compare too):
+// a copy without them when there are any; a mesh left with none is refused.
+const Mesh& surface_of(const Mesh& m, Mesh& copy) {
+  if (count_degenerate_triangles(m) == 0 && !m.triangles.empty()) return m;
+  copy = m;
+  drop_degenerate_triangles(copy);
+  if (copy.triangles.empty()) throw Error(ErrorCode::bad_input, "cannot measure distances to a mesh without triangles");
+  return copy;
+}
+
+}  // namespace
+
+SurfaceDistance surface_distance(const Mesh& a_in, const Mesh& b_in, const SamplingOptions& o) {
+  Mesh ca, cb;
+  const Mesh& a = surface_of(a_in, ca);
+  const Mesh& b = surface_of(b_in, cb);
   // Far from unit size: on copies scaled by 2^-k (exact), lengths scaled back.
   if (const int k = detail::normalising_exponent(a); k != 0) {
     detail::check_relative_size(b, k);
@@ -92,7 +109,9 @@ SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const SamplingOpt
   return r;
 }
 
-std::vector<double> vertex_distances(const Mesh& from, const Mesh& to) {
+std::vector<double> vertex_distances(const Mesh& from, const Mesh& to_in) {
+  Mesh copy;
+  const Mesh& to = surface_of(to_in, copy);
   if (const int k = detail::normalising_exponent(from); k != 0) {
     detail::check_relative_size(to, k);
     std::vector<double> d = vertex_distances(detail::scaled(from, k), detail::scaled(to, k));

@@ -1,11 +1,12 @@
 // Eq. 3 (local tensor distance), and eq. 2 with eq. 4 (LTPDM).
+#include "clones.hpp"
 #include "tpdm/tensor_distance.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "tpdm/angle.hpp"
+#include "angle.hpp"
 
 namespace tpdm {
 
@@ -40,7 +41,7 @@ inline double lane_contrast(double k, double k2, double epsilon) {
 
 // out[m] = eq. 3 for pair m. Clones for AVX-512, AVX2 and the baseline, the
 // same bits in each (no FMA).
-__attribute__((target_clones("avx512f", "avx2", "default")))
+TPDM_CLONES
 void tensor_distance_kernel(std::size_t n, const TensorPairs& P, double epsilon, double* __restrict out) {
   using I = TensorPairs::Input;
   const auto& x = P.x;

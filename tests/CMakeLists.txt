@@ -23,6 +23,8 @@ add_executable(tpdm_tests
   test_validation.cpp
 )
 target_link_libraries(tpdm_tests PRIVATE tpdm GTest::gtest_main nlohmann_json::nlohmann_json)
+# The tests of internal stages (kernels, the ball walk) include src/'s headers.
+target_include_directories(tpdm_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(tpdm_tests PRIVATE
   TPDM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TPDM_REPO_DATA="${PROJECT_SOURCE_DIR}/data"

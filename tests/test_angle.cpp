@@ -11,7 +11,8 @@
 
 #include "surfaces.hpp"
 #include "tpdm/adjacency.hpp"
-#include "tpdm/angle.hpp"
+#include "angle.hpp"
+#include "ball_walk.hpp"
 #include "tpdm/curvature_tensor.hpp"
 
 namespace tpdm {

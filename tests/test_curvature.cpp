@@ -7,6 +7,7 @@
 
 #include "surfaces.hpp"
 #include "tpdm/adjacency.hpp"
+#include "ball_walk.hpp"
 #include "tpdm/curvature_tensor.hpp"
 
 using namespace tpdm;

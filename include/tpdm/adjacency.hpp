@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "tpdm/first_touch.hpp"
+#include "tpdm/detail/first_touch.hpp"
 #include "tpdm/mesh.hpp"
 
 namespace tpdm {

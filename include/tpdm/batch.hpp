@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tpdm/compare.hpp"
@@ -41,6 +42,10 @@ struct PairTable {
 // every one of `required`; relative paths are taken from the file's folder.
 // Throws tpdm::Error (bad_input) with the file and line.
 PairTable read_pair_table(const std::string& path, const std::vector<std::string>& required = {});
+// The same from text already in memory; `name` is used in messages, relative
+// paths are taken from `folder`.
+PairTable parse_pair_table(std::string_view text, const std::string& name, const std::string& folder,
+                           const std::vector<std::string>& required = {});
 
 struct PairOptions {
   std::vector<MetricKind> metrics{MetricKind::tpdm};

@@ -30,6 +30,7 @@ struct Manifest {
 
 // Throws tpdm::Error (bad_input) with the manifest's file and line.
 Manifest read_manifest(const std::string& path);
+Manifest manifest_from(const PairTable& table, const std::string& name);  // the columns model and mos read
 
 struct EvaluatedRow {
   ManifestRow row;
