@@ -80,11 +80,19 @@ add_library(tpdm
   src/memory_check.cpp
   src/scaling.cpp
 )
+include(GNUInstallDirs)
 target_include_directories(tpdm PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(tpdm PUBLIC cxx_std_20)
+# Position-independent: the Python module links the same static library.
+set_target_properties(tpdm PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Header-only dependencies are used inside the library only (BUILD_INTERFACE:
+# nothing of them is asked of a program that links the installed library).
 target_link_libraries(tpdm
   PUBLIC Eigen3::Eigen
-  PRIVATE embree FastFloat::fast_float OpenMP::OpenMP_CXX meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
+  PRIVATE embree OpenMP::OpenMP_CXX meshoptimizer::meshoptimizer
+          $<BUILD_INTERFACE:FastFloat::fast_float> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_definitions(tpdm PRIVATE TPDM_VERSION="${PROJECT_VERSION}")
 target_include_directories(tpdm PRIVATE ${EMBREE_INCLUDE_DIRS})
 # errno is never read: sqrt compiles to one instruction; floating-point traps are
@@ -110,6 +118,26 @@ set_target_properties(tpdm_cli PROPERTIES OUTPUT_NAME tpdm)
 target_link_libraries(tpdm_cli PRIVATE tpdm CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(tpdm_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(tpdm_cli PRIVATE TPDM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# cmake --install: headers, the library, the command, a CMake package
+# (find_package(tpdm): tpdm::tpdm) and a pkg-config file.
+include(CMakePackageConfigHelpers)
+install(TARGETS tpdm EXPORT tpdmTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS tpdm_cli EXPORT tpdmTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/tpdm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES data/bimba.off data/SOURCES.md DESTINATION ${CMAKE_INSTALL_DATADIR}/tpdm)
+install(EXPORT tpdmTargets NAMESPACE tpdm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tpdm)
+configure_package_config_file(cmake/tpdmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/tpdmConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tpdm)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tpdmConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tpdmConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/tpdmConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tpdm)
+file(RELATIVE_PATH TPDM_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+configure_file(cmake/tpdm.pc.in ${CMAKE_CURRENT_BINARY_DIR}/tpdm.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tpdm.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(TPDM_BUILD_TESTS)
   enable_testing()

@@ -6,6 +6,7 @@
 #include "tpdm/records.hpp"
 #include "tpdm/distance_map.hpp"
 #include "tpdm/distortion.hpp"
+#include "tpdm/error.hpp"
 
 #ifndef TPDM_DATA_DIR
 #define TPDM_DATA_DIR "data"
@@ -25,8 +26,17 @@ struct DemoArgs {
 int run_demo(const DemoArgs& a, const Context& ctx) {
   std::string path = a.mesh;
   if (path.empty()) {
-    path = std::string(TPDM_DATA_DIR) + "/bimba.off";
-    if (!std::filesystem::exists(path)) path = "data/bimba.off";
+    // Installed (PREFIX/share/tpdm, beside PREFIX/bin/tpdm), or the source tree's data/.
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    for (const std::filesystem::path& p : {exe.parent_path() / "../share/tpdm/bimba.off",
+                                           std::filesystem::path(TPDM_DATA_DIR) / "bimba.off",
+                                           std::filesystem::path("data/bimba.off")})
+      if (std::filesystem::exists(p, ec)) {
+        path = p.lexically_normal().string();
+        break;
+      }
+    if (path.empty()) throw Error(ErrorCode::bad_input, "the demo's mesh bimba.off is not installed (give --mesh)");
   }
   ReadReport report;
   const Mesh ref = read_mesh(path, &report, ctx.read_options());

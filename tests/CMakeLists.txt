@@ -32,3 +32,9 @@ target_compile_definitions(tpdm_tests PRIVATE
 add_dependencies(tpdm_tests tpdm_cli)
 include(GoogleTest)
 gtest_discover_tests(tpdm_tests DISCOVERY_TIMEOUT 60)
+
+# The installed package, used by a program outside this tree (find_package and pkg-config).
+add_test(NAME Install.ConsumerBuildsAgainstTheInstalledPackage
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/cow.off)
+set_tests_properties(Install.ConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 600)

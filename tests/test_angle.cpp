@@ -89,7 +89,7 @@ TEST(Angle, DihedralAnglesInBlocksAreTheOneEdgeForm) {
       continue;
     }
     ++interior;
-    const auto [a, b] = adj.edge_vertices[e];
+    const Index a = adj.edge_vertices[e][0], b = adj.edge_vertices[e][1];
     auto opposite = [&](Index f) {
       const Triangle& t = m.triangles[f];
       return t[0] + t[1] + t[2] - a - b;

@@ -10,11 +10,9 @@
 #include <vector>
 
 #include "tpdm/batch.hpp"
+#include "tpdm/version.hpp"
 
 namespace tpdm {
-
-// The version of tpdm ("0.2.0"), also in every JSON as "version".
-std::string_view version();
 
 // The JSON object of one comparison (README, "JSON fields"); `extra` is a
 // JSON object as text whose fields are added (e.g. {"map": "m.ply"}), or "".
