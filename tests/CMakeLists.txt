@@ -2,24 +2,35 @@ find_package(GTest REQUIRED)
 
 add_executable(tpdm_tests
   surfaces.cpp
-  test_reading.cpp
   test_adjacency.cpp
   test_angle.cpp
-  test_curvature.cpp
-  test_matching.cpp
-  test_roughness.cpp
-  test_metric.cpp
-  test_main.cpp
-  test_output.cpp
-  test_compare_command.cpp
-  test_curvature_command.cpp
-  test_degrade_command.cpp
-  test_quantization_command.cpp
-  test_calibrate_command.cpp
+  test_applications.cpp
+  test_ball_geometry.cpp
+  test_ball_walk.cpp
   test_batch_command.cpp
-  test_eval_command.cpp
+  test_calibrate_command.cpp
+  test_compare.cpp
+  test_compare_command.cpp
+  test_components.cpp
+  test_curvature_command.cpp
+  test_curvature_tensor.cpp
+  test_degrade_command.cpp
   test_demo_command.cpp
   test_distortion.cpp
+  test_eval_command.cpp
+  test_evaluation.cpp
+  test_main.cpp
+  test_matching.cpp
+  test_mesh.cpp
+  test_output.cpp
+  test_parallel.cpp
+  test_psychometric.cpp
+  test_quantization_command.cpp
+  test_reading.cpp
+  test_roughness.cpp
+  test_statistics.cpp
+  test_surface_distance.cpp
+  test_tensor_distance.cpp
   test_validation.cpp
 )
 target_link_libraries(tpdm_tests PRIVATE tpdm GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -31,7 +42,8 @@ target_compile_definitions(tpdm_tests PRIVATE
   TPDM_EXECUTABLE="$<TARGET_FILE:tpdm_cli>")
 add_dependencies(tpdm_tests tpdm_cli)
 include(GoogleTest)
-gtest_discover_tests(tpdm_tests DISCOVERY_TIMEOUT 60)
+# A hang is a failure: no test may take more than 5 minutes (sanitizer builds included).
+gtest_discover_tests(tpdm_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The installed package, used by a program outside this tree (find_package and pkg-config).
 add_test(NAME Install.ConsumerBuildsAgainstTheInstalledPackage

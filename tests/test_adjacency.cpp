@@ -204,15 +204,3 @@ TEST(Adjacency, RingsAreSortedAndAHubCostsNLogN) {
   EXPECT_EQ(count_edges(adj).interior, std::size_t{n});  // the spokes; the rim is border
   EXPECT_EQ(count_edges(adj).border, std::size_t{n});
 }
-
-TEST(Adjacency, VertexAreasFromTheConnectivityAreTheScatteredOnes) {
-  // Per vertex in parallel from its triangles: vertex_areas(mesh)'s bits,
-  // with an unreferenced vertex (zero) and a border.
-  Mesh m = tpdm::test::hemisphere(1.0, 12, 40);
-  m.points.emplace_back(5, 5, 5);
-  const std::vector<double> scattered = vertex_areas(m);
-  const std::vector<double> gathered = vertex_areas(m, build_adjacency(m));
-  ASSERT_EQ(gathered.size(), scattered.size());
-  for (std::size_t v = 0; v < scattered.size(); ++v) EXPECT_EQ(gathered[v], scattered[v]) << v;
-  EXPECT_EQ(gathered.back(), 0.0);
-}

@@ -599,15 +599,3 @@ TEST(ReadingErrors, HeaderCountsBeyondTheMemoryAreRefusedBeforeAllocating) {
     EXPECT_NE(std::string(e.what()).find("not enough memory"), std::string::npos) << e.what();
   }
 }
-
-TEST(Reading, DegeneracyIsScaleFree) {
-  for (const double scale : {1e-300, 1e-100, 1.0, 1e100, 1e300}) {
-    Mesh m;
-    m.points = {{0, 0, 0}, {scale, 0, 0}, {0, scale, 0}, {2 * scale, 1e-14 * scale, 0}};
-    EXPECT_FALSE(is_degenerate(m, {0, 1, 2})) << scale;
-    EXPECT_TRUE(is_degenerate(m, {0, 1, 3})) << scale;  // a sliver at any scale
-  }
-  Mesh far;
-  far.points = {{-1.5e308, 0, 0}, {1.5e308, 0, 0}, {0, 1e308, 0}};
-  EXPECT_FALSE(is_degenerate(far, {0, 1, 2}));
-}

@@ -64,74 +64,7 @@ double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
 }  // namespace
 
-TEST(Metric, TensorDistanceOfEquationThree) {
-  Principal r{1.0, 2.0, Vec3::UnitX(), Vec3::UnitY()};
-  EXPECT_EQ(local_tensor_distance(r, r, 0.1), 0.0);
-  // Directions kept, amplitudes changed: the product with theta = 0 vanishes.
-  Principal d{1.5, 3.0, Vec3::UnitX(), Vec3::UnitY()};
-  EXPECT_EQ(local_tensor_distance(r, d, 0.1), 0.0);
-  // Swapped directions: gamma_min pairs with gamma'_max (angle 0), so the
-  // correspondence is by angle and the distance stays 0 for swapped amplitudes too.
-  Principal s{2.0, 1.0, Vec3::UnitY(), Vec3::UnitX()};
-  EXPECT_EQ(local_tensor_distance(r, s, 0.1), 0.0);
-  // Rotated by 30 degrees in the tangent plane, amplitudes doubled.
-  const double a = std::numbers::pi / 6;
-  Principal t{2.0, 4.0, Vec3(std::cos(a), std::sin(a), 0), Vec3(-std::sin(a), std::cos(a), 0)};
-  const double expected = (a / (std::numbers::pi / 2)) * (1.0 / (3.0 + 0.1)) + (a / (std::numbers::pi / 2)) * (2.0 / (6.0 + 0.1));
-  EXPECT_NEAR(local_tensor_distance(r, t, 0.1), expected, 1e-15);
-  EXPECT_NEAR(line_angle(Vec3::UnitX(), -Vec3::UnitX()), 0.0, 1e-15);
-  EXPECT_NEAR(line_angle(Vec3::UnitX(), Vec3(1, 1, 0)), std::numbers::pi / 4, 1e-15);
-}
-
-TEST(Metric, LocalDistancesInBlocksAreEquationTwoVertexByVertex) {
-  // Random tensors on a mesh, random matches (corners with zero weight,
-  // inactive and unmatched vertices among them): eq. 2 computed in blocks of
-  // pairs must be eq. 3 weighted vertex by vertex, bit for bit.
-  const Mesh m = test::torus(1.0, 0.3, 30, 20);
-  const std::size_t nv = m.points.size();
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> u(0, 1);
-  auto field = [&] {
-    CurvatureField f;
-    f.kmin.resize(nv), f.kmax.resize(nv), f.dmin.resize(nv), f.dmax.resize(nv), f.ball_size.assign(nv, 1);
-    for (std::size_t v = 0; v < nv; ++v) {
-      f.kmin[v] = u(rng), f.kmax[v] = f.kmin[v] + u(rng);
-      const Vec3 a = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
-      f.dmin[v] = a, f.dmax[v] = a.cross(Vec3(u(rng), u(rng), u(rng))).normalized();
-    }
-    return f;
-  };
-  const CurvatureField ref = field(), dist = field();
-  std::vector<SurfacePoint> matches(nv);
-  std::vector<double> weight(nv);
-  std::vector<std::uint8_t> active(nv);
-  for (std::size_t i = 0; i < nv; ++i) {
-    double b[3] = {u(rng), u(rng) < 0.3 ? 0.0 : u(rng), u(rng) < 0.3 ? 0.0 : u(rng)};
-    const double sum = b[0] + b[1] + b[2];
-    matches[i] = {static_cast<Index>(rng() % m.triangles.size()), {b[0] / sum, b[1] / sum, b[2] / sum},
-                  u(rng) < 0.05 ? std::numeric_limits<double>::infinity() : u(rng)};
-    weight[i] = 0.1 + u(rng);
-    active[i] = u(rng) < 0.9;
-  }
-  const std::vector<double> got = local_perceptual_distances(m, ref, dist, matches, weight, 0.05, active);
-  std::size_t nonzero = 0;
-  for (std::size_t i = 0; i < nv; ++i) {
-    double want = 0;
-    if (active[i] && std::isfinite(matches[i].distance)) {
-      const Triangle& t = m.triangles[matches[i].face];
-      for (int k = 0; k < 3; ++k)
-        if (matches[i].bary[k] != 0)
-          want += matches[i].bary[k] *
-                  local_tensor_distance(principal_at(ref, static_cast<Index>(i)), principal_at(dist, t[k]), 0.05);
-      want *= weight[i];
-    }
-    ASSERT_EQ(got[i], want) << "vertex " << i;
-    nonzero += want != 0;
-  }
-  EXPECT_GT(nonzero, nv / 2);
-}
-
-TEST(Metric, MeshAgainstItselfIsExactlyZero) {
+TEST(Compare, MeshAgainstItselfIsExactlyZero) {
   const CompareResult r = compare(bimba(), bimba());
   EXPECT_EQ(r.tpdm, 0.0);
   EXPECT_EQ(r.ltpdm_max, 0.0);
@@ -140,7 +73,7 @@ TEST(Metric, MeshAgainstItselfIsExactlyZero) {
   EXPECT_EQ(compare(teapot, teapot).tpdm, 0.0);
 }
 
-TEST(Metric, InvariantToRigidMotionAndUniformScaling) {
+TEST(Compare, InvariantToRigidMotionAndUniformScaling) {
   const Mesh& ref = bimba();
   const Mesh dist = noisy(ref, 0.002);
   const double base = compare(ref, dist).tpdm;
@@ -157,14 +90,14 @@ TEST(Metric, InvariantToRigidMotionAndUniformScaling) {
   EXPECT_LT(rel(compare(transformed(ref, small), transformed(dist, small)).tpdm, base), 1e-9);
 }
 
-TEST(Metric, InvariantToPermutationOfVerticesAndFaces) {
+TEST(Compare, InvariantToPermutationOfVerticesAndFaces) {
   const Mesh& ref = bimba();
   const Mesh dist = noisy(ref, 0.002);
   const double base = compare(ref, dist).tpdm;
   EXPECT_LT(rel(compare(permuted(ref, 1), permuted(dist, 2)).tpdm, base), 1e-9);
 }
 
-TEST(Metric, GrowsWithTheNoiseAmplitude) {
+TEST(Compare, GrowsWithTheNoiseAmplitude) {
   const Mesh& ref = bimba();
   double previous = 0;
   for (double a : {0.0005, 0.001, 0.002, 0.004, 0.008}) {
@@ -174,7 +107,7 @@ TEST(Metric, GrowsWithTheNoiseAmplitude) {
   }
 }
 
-TEST(Metric, NoiseInSmoothRegionsIsMoreVisibleThanInRoughRegions) {
+TEST(Compare, NoiseInSmoothRegionsIsMoreVisibleThanInRoughRegions) {
   // Fig. 1 of the paper: the same noise is masked by rough regions.
   const Mesh& ref = bimba();
   for (std::uint64_t seed : {1, 2, 3}) {
@@ -184,7 +117,7 @@ TEST(Metric, NoiseInSmoothRegionsIsMoreVisibleThanInRoughRegions) {
   }
 }
 
-TEST(Metric, RetriangulatedCopyScoresFarBelowNoise) {
+TEST(Compare, RetriangulatedCopyScoresFarBelowNoise) {
   // A different sampling of the same torus against noise of a few percent of
   // an edge length on the original connectivity.
   const Mesh ref = test::torus(3.0, 1.0, 240, 80);
@@ -199,7 +132,7 @@ TEST(Metric, RetriangulatedCopyScoresFarBelowNoise) {
   EXPECT_LT(remeshed, 0.25 * noise) << remeshed << " vs " << noise;
 }
 
-TEST(Metric, ResultDoesNotDependOnTheThreadCount) {
+TEST(Compare, ResultDoesNotDependOnTheThreadCount) {
   const Mesh& ref = bimba();
   const Mesh dist = noisy(ref, 0.003);
   set_thread_count(1);
@@ -211,7 +144,7 @@ TEST(Metric, ResultDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.ltpdm, two.ltpdm);
 }
 
-TEST(Metric, TouchingComponentIsRepairedByTheSelfComparison) {
+TEST(Compare, TouchingComponentIsRepairedByTheSelfComparison) {
   // A small sphere glued on Bimba so that one of its vertices sits exactly on
   // a Bimba vertex; its triangles come first, so that ties go to it.
   const Mesh& b = bimba();
@@ -246,7 +179,7 @@ TEST(Metric, TouchingComponentIsRepairedByTheSelfComparison) {
     if (i != v) ASSERT_EQ(raw.ltpdm[i], fixed.ltpdm[i]) << i;
 }
 
-TEST(Metric, DegenerateTrianglesMadeInMemoryAreIgnoredWithAWarning) {
+TEST(Compare, DegenerateTrianglesMadeInMemoryAreIgnoredWithAWarning) {
   // Coarse quantization collapses triangles; compare() drops them as read_mesh does.
   Mesh collapsed = bimba();
   collapsed.points[collapsed.triangles[0][1]] = collapsed.points[collapsed.triangles[0][0]];
@@ -258,13 +191,7 @@ TEST(Metric, DegenerateTrianglesMadeInMemoryAreIgnoredWithAWarning) {
   for (double x : r.ltpdm) ASSERT_TRUE(std::isfinite(x));
 }
 
-TEST(Metric, ScoreIsTheLowerTailOfEquationSeven) {
-  EXPECT_NEAR(psychometric_score(0.0), 0.12714, 1e-5);
-  EXPECT_NEAR(psychometric_score(1.14 / 11.47), 0.5, 1e-12);
-  EXPECT_GT(psychometric_score(0.3), psychometric_score(0.2));
-}
-
-TEST(Metric, WarnsWhenTheMeshesAreNotAligned) {
+TEST(Compare, WarnsWhenTheMeshesAreNotAligned) {
   const Mesh& ref = bimba();
   Eigen::Affine3d t = Eigen::Affine3d::Identity();
   t.translate(Vec3(1000, 0, 0));
@@ -275,7 +202,7 @@ TEST(Metric, WarnsWhenTheMeshesAreNotAligned) {
   EXPECT_FALSE(alignment_warning(ref, transformed(ref, s)).empty());
 }
 
-TEST(Metric, RejectsInvalidOptions) {
+TEST(Compare, RejectsInvalidOptions) {
   CompareOptions o;
   o.radius_ratio = 0;
   EXPECT_THROW(compare(bimba(), bimba(), o), Error);
@@ -287,23 +214,7 @@ TEST(Metric, RejectsInvalidOptions) {
   EXPECT_THROW(validate(o), Error);
 }
 
-TEST(Metric, ComponentsAreCountedOverTheVerticesInUse) {
-  Mesh two = test::icosphere(1.0, 1);
-  const Index n = static_cast<Index>(two.points.size());
-  const std::size_t nt = two.triangles.size();
-  for (Index v = 0; v < n; ++v) two.points.push_back(two.points[v] + Vec3(3, 0, 0));
-  for (std::size_t f = 0; f < nt; ++f) {
-    const Triangle t = two.triangles[f];
-    two.triangles.push_back({t[0] + n, t[1] + n, t[2] + n});
-  }
-  two.points.push_back(Vec3(9, 9, 9));  // unreferenced: not a component
-  const Adjacency adj = build_adjacency(two);
-  EXPECT_EQ(component_count(adj, referenced_vertices(two)), 2u);
-  const Mesh one = test::icosphere(1.0, 1);
-  EXPECT_EQ(component_count(build_adjacency(one), referenced_vertices(one)), 1u);
-}
-
-TEST(Metric, PreparedReferenceGivesTheSameBitsAsCompare) {
+TEST(Compare, PreparedReferenceGivesTheSameBitsAsCompare) {
   // One preparation of the reference, several distorted meshes (tpdm eval):
   // the same bits as compare() of each pair, the component fix included.
   const Mesh& b = bimba();
@@ -329,7 +240,7 @@ TEST(Metric, PreparedReferenceGivesTheSameBitsAsCompare) {
   EXPECT_THROW(PreparedReference(Mesh{}), Error);
 }
 
-TEST(Metric, SharedConnectivityGivesTheBitsOfItsOwn) {
+TEST(Compare, SharedConnectivityGivesTheBitsOfItsOwn) {
   // A distorted copy with the reference's triangles uses the reference's
   // connectivity; one unreferenced vertex more makes it build its own, which
   // must give the same numbers.
@@ -353,29 +264,7 @@ TEST(Metric, SharedConnectivityGivesTheBitsOfItsOwn) {
   EXPECT_EQ(compare(prepared, dist_extra).ltpdm, shared.ltpdm);
 }
 
-TEST(Parallel, RunBothRunsBothAndRethrowsTheFirstFailure) {
-  for (int threads : {1, 2}) {
-    set_thread_count(threads);
-    int a = 0, b = 0;
-    run_both([&] { a = 1; }, [&] { b = 2; });
-    EXPECT_EQ(a + b, 3);
-    auto fail = [](const char* what) { return [what] { throw Error(ErrorCode::bad_input, what); }; };
-    auto message = [](const std::function<void()>& x, const std::function<void()>& y) {
-      try {
-        run_both(x, y);
-      } catch (const Error& e) {
-        return std::string(e.what());
-      }
-      return std::string("no error");
-    };
-    EXPECT_EQ(message(fail("first"), fail("second")), "first") << threads;
-    EXPECT_EQ(message([] {}, fail("second")), "second") << threads;
-    EXPECT_EQ(message(fail("first"), [] {}), "first") << threads;
-  }
-  set_thread_count(0);
-}
-
-TEST(Metric, ScaleFree) {
+TEST(Compare, ScaleFree) {
   // The same pair scaled by 1e-100 .. 1e100 (and 1e+-250) gives the same TPDM
   // within 1e-9 relative, and the same relative distances: never a silent 0.
   const Mesh ref = read_mesh(TPDM_REPO_DATA "/bimba.off");
@@ -418,7 +307,7 @@ TEST(Metric, ScaleFree) {
   EXPECT_THROW(compare(a, b), Error);
 }
 
-TEST(Metric, IdentityIsZeroWithCoincidentVerticesFinsAndComponents) {
+TEST(Compare, IdentityIsZeroWithCoincidentVerticesFinsAndComponents) {
   // A reference vertex is matched onto its own triangles on a tie, so an
   // identical copy gives LTPDM 0 everywhere, whatever lies at the same place.
   auto expect_zero = [](const Mesh& m, const std::string& what) {
@@ -454,7 +343,7 @@ TEST(Metric, IdentityIsZeroWithCoincidentVerticesFinsAndComponents) {
   expect_zero(seam, "seam, fin and touching component");
 }
 
-TEST(Metric, DetailsAreThePiecesOfLtpdmAndChangeNothing) {
+TEST(Compare, DetailsAreThePiecesOfLtpdmAndChangeNothing) {
   const Mesh& ref = bimba();
   NoiseOptions no;
   no.amplitude = 0.002;
@@ -476,7 +365,7 @@ TEST(Metric, DetailsAreThePiecesOfLtpdmAndChangeNothing) {
   EXPECT_EQ(again.distance, detailed.distance);
 }
 
-TEST(Metric, WeldMergesCoincidentVerticesAndMapsBack) {
+TEST(Compare, WeldMergesCoincidentVerticesAndMapsBack) {
   // The icosphere as a triangle soup (every vertex three to six times):
   // welded, it is the icosphere again, and each soup vertex gets the value of
   // the vertex it was merged into.
@@ -510,4 +399,25 @@ TEST(Metric, WeldMergesCoincidentVerticesAndMapsBack) {
   EXPECT_EQ(compare(prepared, noisy_soup).ltpdm, welded.ltpdm);
   // Without welding the soup has no dihedral angle at all: another (flat) metric.
   EXPECT_NE(compare(soup, noisy_soup).tpdm, welded.tpdm);
+}
+TEST(Compare, HighValenceVerticesCostWhatLiesInTheirBalls) {
+  // A 40,000-gon (113 s when it was fan-triangulated from its first vertex)
+  // and a fan of 40,000 triangles around one vertex (its cotangent weights
+  // scanned the hub's triangles per edge): both against themselves, quickly.
+  const int n = 40000;
+  std::string gon = "OFF\n" + std::to_string(n) + " 1 0\n", fan = "OFF\n" + std::to_string(n + 1) + " " + std::to_string(n) + " 0\n0 0 0\n";
+  for (int i = 0; i < n; ++i) {
+    const std::string p = std::to_string(std::cos(2 * M_PI * i / n)) + " " + std::to_string(std::sin(2 * M_PI * i / n)) + " 0\n";
+    gon += p;
+    fan += p;
+  }
+  gon += std::to_string(n);
+  for (int i = 0; i < n; ++i) gon += " " + std::to_string(i);
+  gon += "\n";
+  for (int i = 0; i < n; ++i) fan += "3 0 " + std::to_string(1 + i) + " " + std::to_string(1 + (i + 1) % n) + "\n";
+  for (const std::string& text : {gon, fan}) {
+    const Mesh m = parse_mesh(text, MeshFormat::off, "hub.off");
+    const CompareResult r = compare(m, m);
+    EXPECT_EQ(r.tpdm, 0.0);
+  }
 }

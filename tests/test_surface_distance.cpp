@@ -1,0 +1,79 @@
+// Hausdorff and RMS distances (src/surface_distance.cpp).
+#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
+#include "surfaces.hpp"
+#include "test_helpers.hpp"
+#include "tpdm/distortion.hpp"
+#include "tpdm/error.hpp"
+#include "tpdm/evaluation.hpp"
+#include "tpdm/io.hpp"
+#include "tpdm/psychometric.hpp"
+#include "tpdm/surface_distance.hpp"
+#include "tpdm/validation.hpp"
+
+using namespace tpdm;
+
+namespace {
+
+Mesh plane_patch(int n, double z) {
+  Mesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.points.emplace_back(double(i) / n, double(j) / n, z);
+  auto id = [&](int i, int j) { return static_cast<Index>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+}  // namespace
+
+TEST(SurfaceDistance, ShiftedPlaneIsAtTheShiftEverywhere) {
+  const Mesh a = plane_patch(10, 0.0), b = plane_patch(7, 0.25);
+  const SurfaceDistance d = surface_distance(a, b);
+  EXPECT_NEAR(d.ab.hausdorff, 0.25, 1e-12);
+  EXPECT_NEAR(d.ba.hausdorff, 0.25, 1e-12);
+  EXPECT_NEAR(d.rms, 0.25, 1e-12);
+  EXPECT_NEAR(d.mrms, 0.25, 1e-12);
+  EXPECT_NEAR(d.ab.mean, 0.25, 1e-12);
+}
+
+TEST(SurfaceDistance, ConcentricSpheresAreAtTheRadiusDifference) {
+  const Mesh a = test::icosphere(1.0, 5), b = test::icosphere(1.3, 5);
+  const SurfaceDistance d = surface_distance(a, b);
+  // Polyhedral spheres: within the chord error of these icospheres (~1e-3 of the radius).
+  EXPECT_NEAR(d.hausdorff, 0.3, 3e-3);
+  EXPECT_NEAR(d.rms, 0.3, 3e-3);
+  EXPECT_NEAR(d.ab.rms, d.ba.rms, 3e-3);
+}
+
+TEST(SurfaceDistance, AgreesWithBruteForce) {
+  const Mesh a = test::torus(2.0, 0.7, 24, 12);
+  NoiseOptions o;
+  o.amplitude = 0.01;
+  const Mesh b = add_noise(test::torus(2.0, 0.7, 17, 9, 0.3), o);
+  SamplingOptions so;
+  so.samples_per_face = 3;
+  const SurfaceSample s = sample_surface(a, so);
+  ASSERT_EQ(s.points.size(), a.points.size() + 3 * a.triangles.size());
+  double hd = 0, s2 = 0, sw = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Triangle& t : b.triangles) {
+      std::array<double, 3> w;
+      best = std::min(best, closest_point_on_triangle(s.points[i], b.points[t[0]], b.points[t[1]], b.points[t[2]], w));
+    }
+    hd = std::max(hd, std::sqrt(best));
+    s2 += s.weights[i] * best;
+    sw += s.weights[i];
+  }
+  const SurfaceDistance d = surface_distance(a, b, so);
+  EXPECT_NEAR(d.ab.hausdorff, hd, 1e-12);
+  EXPECT_NEAR(d.ab.rms, std::sqrt(s2 / sw), 1e-12);
+  EXPECT_EQ(d.hausdorff, std::max(d.ab.hausdorff, d.ba.hausdorff));
+  // Reproducible for a seed.
+  EXPECT_EQ(surface_distance(a, b, so).ab.rms, d.ab.rms);
+}
