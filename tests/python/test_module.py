@@ -1,0 +1,224 @@
+"""The Python module tpdm (python/tpdm, python/tpdm_module.cpp): numbers bitwise those of the command,
+arrays as files, meshes by duck typing, errors as exceptions, the GIL released."""
+
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import tpdm
+from conftest import BIMBA, COW, REPO, run_tpdm, tpdm_json
+
+# What differs between two runs of the same comparison.
+RUN_FIELDS = {"seconds", "stages", "threads"}
+
+
+def same_numbers(a, b):
+    """The fields of two JSON objects of compare, but those of the run (times) and the files' names."""
+    for key in set(a) | set(b):
+        if key in RUN_FIELDS:
+            continue
+        if key in ("reference", "distorted"):
+            assert (a[key]["vertices"], a[key]["faces"]) == (b[key]["vertices"], b[key]["faces"])
+            continue
+        assert a.get(key) == b.get(key), key
+
+
+def test_importable_from_any_folder_after_setup(tmp_path):
+    # A fresh interpreter, another folder, no PYTHONPATH: the setup's tpdm.pth is what finds it.
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    code = "import tpdm; print(tpdm.compare(%r, %r).tpdm)" % (str(BIMBA), str(BIMBA))
+    out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "0.0"
+
+
+def test_version_is_the_commands():
+    assert run_tpdm("--version")[1].strip() == "tpdm " + tpdm.__version__
+
+
+def test_numbers_are_bitwise_those_of_the_command(noisy_files):
+    ref, noisy = noisy_files
+    for metrics in ("tpdm", "tpdm,hausdorff,rms"):
+        command = tpdm_json("compare", "--json", "--metrics", metrics, ref, noisy[1])
+        module = tpdm.compare(str(ref), str(noisy[1]), metrics=metrics.split(","))
+        assert module.tpdm == command["tpdm"]
+        assert module.score == command["score"]
+        assert module.ltpdm_p95 == command["ltpdm_p95"]
+        assert module.ltpdm_max == command["ltpdm_max"]
+        assert module.radius == command["radius"]
+        same_numbers(module.to_dict(), command)
+        if "distances" in command:
+            assert module.distances == command["distances"]
+
+
+def test_per_vertex_arrays_are_the_commands_per_vertex_csv(noisy_files, tmp_path):
+    ref, noisy = noisy_files
+    run_tpdm("compare", ref, noisy[0], "--per-vertex", tmp_path / "pv.csv")
+    table = np.genfromtxt(tmp_path / "pv.csv", delimiter=",", names=True)
+    r = tpdm.compare(ref, noisy[0])
+    for name in ("ltpdm", "ltd", "rw_gamma", "rw_kappa", "distance"):
+        assert np.array_equal(getattr(r, name), table[name]), name
+    assert np.array_equal(r.weight * r.ltd, r.ltpdm)
+
+
+def test_arrays_and_paths_give_the_same_result(noisy_files):
+    ref, noisy = noisy_files
+    from_files = tpdm.compare(ref, noisy[2])
+    V, F = tpdm.read_mesh(ref)
+    W, G = tpdm.read_mesh(noisy[2])
+    assert V.dtype == np.float64 and V.shape[1] == 3 and F.dtype == np.int32 and F.shape[1] == 3
+    from_arrays = tpdm.compare((V, F), (W, G))
+    assert from_arrays.tpdm == from_files.tpdm
+    assert np.array_equal(from_arrays.ltpdm, from_files.ltpdm)
+    # int64 faces (trimesh's) and uint32 give the same mesh.
+    assert tpdm.compare((V, F.astype(np.int64)), (W, G.astype(np.uint32))).tpdm == from_files.tpdm
+
+
+class TrimeshLike:
+    """What trimesh.Trimesh offers: .vertices (float64) and .faces (int64)."""
+
+    def __init__(self, V, F):
+        self.vertices = V
+        self.faces = F.astype(np.int64)
+
+
+class Open3DVector:
+    """An Open3D Vector3dVector/Vector3iVector: converted by numpy.asarray."""
+
+    def __init__(self, a):
+        self._a = a
+
+    def __array__(self, dtype=None):
+        return self._a if dtype is None else self._a.astype(dtype)
+
+    def __len__(self):
+        return len(self._a)
+
+
+class Open3DLike:
+    """What open3d.geometry.TriangleMesh offers: .vertices and .triangles."""
+
+    def __init__(self, V, F):
+        self.vertices = Open3DVector(V)
+        self.triangles = Open3DVector(F)
+
+
+def test_mesh_objects_by_duck_typing(noisy_files):
+    ref, noisy = noisy_files
+    V, F = tpdm.read_mesh(ref)
+    W, G = tpdm.read_mesh(noisy[0])
+    expected = tpdm.compare(ref, noisy[0]).tpdm
+    assert tpdm.compare(TrimeshLike(V, F), TrimeshLike(W, G)).tpdm == expected
+    assert tpdm.compare(Open3DLike(V, F), Open3DLike(W, G)).tpdm == expected
+    with pytest.raises(TypeError, match="a mesh is a path"):
+        tpdm.compare(42, ref)
+
+
+def test_prepared_reference_gives_the_bits_of_compare(noisy_files):
+    ref, noisy = noisy_files
+    prepared = tpdm.PreparedReference(ref, metrics=("tpdm", "rms"))
+    for d in noisy:
+        a = prepared.compare(d)
+        b = tpdm.compare(ref, d, metrics=("tpdm", "rms"))
+        assert a.tpdm == b.tpdm and a.distances == b.distances
+        assert np.array_equal(a.ltpdm, b.ltpdm)
+
+
+def test_curvature_surface_distance_degrade_score_are_the_commands(noisy_files, tmp_path):
+    ref, noisy = noisy_files
+    kmin, kmax, dmin, dmax = tpdm.curvature(ref)
+    table = np.genfromtxt(run_tpdm("curvature", ref)[1].splitlines(), delimiter=",", names=True)
+    assert np.array_equal(kmin, table["kmin"]) and np.array_equal(kmax, table["kmax"])
+    assert np.array_equal(dmin[:, 0], table["dmin_x"]) and np.array_equal(dmax[:, 2], table["dmax_z"])
+    d = tpdm.surface_distance(ref, noisy[0], samples_per_face=3)
+    command = tpdm_json("compare", "--json", "--metrics", "hausdorff,rms", "--samples-per-face", 3, ref, noisy[0])
+    assert d == command["distances"]
+    V, F = tpdm.degrade(ref, noise=0.002, quantize=10, seed=5)
+    run_tpdm("degrade", ref, tmp_path / "d.ply", "--noise", 0.002, "--quantize", 10, "--seed", 5)
+    W, G = tpdm.read_mesh(tmp_path / "d.ply")
+    assert np.array_equal(V, W) and np.array_equal(F, G)
+    assert tpdm.score(0.0) == pytest.approx(0.12714, abs=1e-5)
+    assert tpdm.score(0.2) == tpdm.compare(ref, ref, score_b=11.47).score * 0 + tpdm.score(0.2, -1.14, 11.47)
+
+
+def test_write_mesh_round_trip_and_atomic(tmp_path):
+    V, F = tpdm.read_mesh(COW)
+    for name in ("c.off", "c.obj", "c.ply"):
+        tpdm.write_mesh(tmp_path / name, V, F)
+        W, G = tpdm.read_mesh(tmp_path / name)
+        assert np.array_equal(V, W) and np.array_equal(F, G)
+    with pytest.raises(tpdm.OutputError):
+        tpdm.write_mesh(tmp_path / "no" / "such" / "c.ply", V, F)
+    assert not [p for p in os.listdir(tmp_path) if ".tpdm-" in p]
+
+
+def test_each_bad_array_raises_and_none_crashes():
+    V, F = tpdm.read_mesh(COW)
+    bad = {
+        "shape": (V[:, :2].copy(), F),
+        "faces shape": (V, F[:, :2].copy()),
+        "dtype": (V.astype(np.float32), F),
+        "faces dtype": (V, F.astype(np.float64)),
+        "NaN": (np.where(np.arange(len(V))[:, None] == 7, np.nan, V), F),
+        "index out of range": (V, np.where(F == F.max(), len(V), F)),
+        "negative index": (V, np.where(F == 0, -1, F)),
+        "not contiguous": (np.asfortranarray(V), F),
+        "empty": (V[:0], F[:0]),
+        "no faces": (V, F[:0]),
+    }
+    messages = {}
+    for what, (v, f) in bad.items():
+        with pytest.raises(tpdm.InputError) as e:
+            tpdm.compare((v, f), (V, F))
+        assert isinstance(e.value, tpdm.Error) and isinstance(e.value, ValueError)
+        assert "\n" not in str(e.value)
+        messages[what] = str(e.value)
+    assert "row 7 is not finite" in messages["NaN"]
+    assert "out of range" in messages["index out of range"]
+    assert "C-contiguous" in messages["not contiguous"]
+    assert "float64" in messages["dtype"]
+    with pytest.raises(TypeError, match="radius_ratio"):
+        tpdm.compare(COW, COW, radius_ration=0.01)
+    with pytest.raises(tpdm.UsageError, match="radius ratio"):
+        tpdm.compare(COW, COW, radius_ratio=-1)
+    with pytest.raises(tpdm.UsageError, match="did you mean 'hausdorff'"):
+        tpdm.compare(COW, COW, metrics=("hausdorf",))
+    with pytest.raises(tpdm.InputError, match="cannot open"):
+        tpdm.compare("/no/such/file.off", COW)
+    with pytest.raises(tpdm.UsageError):
+        tpdm.compare(COW, COW, threads=5000)
+
+
+def test_the_gil_is_released_while_the_library_computes():
+    # A comparison in a thread; Python code in this one goes on meanwhile.
+    V, F = tpdm.read_mesh(BIMBA)
+    big = tpdm.degrade((V, F), noise=0.001)
+    done = threading.Event()
+    counts = []
+
+    def work():
+        for _ in range(3):
+            tpdm.compare((V, F), big, radius_ratio=0.03)
+        done.set()
+
+    t = threading.Thread(target=work)
+    start = time.perf_counter()
+    t.start()
+    n = 0
+    while not done.is_set():
+        n += 1
+        if n % 1000 == 0:
+            counts.append(time.perf_counter() - start)
+    t.join()
+    # Held for the whole computation, the GIL would have let this loop run a few switch intervals at most.
+    assert n > 100000, n
+
+
+def test_threads_option_gives_the_same_bits(noisy_files):
+    ref, noisy = noisy_files
+    assert tpdm.compare(ref, noisy[0], threads=1).tpdm == tpdm.compare(ref, noisy[0], threads=2).tpdm
