@@ -483,6 +483,7 @@ PYBIND11_MODULE(_tpdm, m) {
              return f;
            }),
            py::arg("path"), py::arg("options"))
+      .def_property_readonly("vertices", [](const FileReference& f) { return f.mesh ? f.mesh->vertex_count() : std::size_t{0}; })
       .def("row", [](const FileReference& f, const std::string& distorted, const std::vector<std::string>& extra,
                      const std::vector<std::string>& extra_columns, std::size_t line) {
         // One row of tpdm batch: (its CSV line, its JSON line), the same text as the command's.

@@ -18,9 +18,11 @@ import uuid
 
 from . import _tpdm
 
-# The references prepared in this worker process: token -> _tpdm.FileReference.
+# The references prepared in this worker process: token -> _tpdm.FileReference, the least recently used
+# dropped once they hold more than _CACHE_VERTICES vertices in all (a prepared reference takes about
+# 0.3 GB per million vertices; the last one is always kept).
 _CACHE = collections.OrderedDict()
-_CACHE_SIZE = 2
+_CACHE_VERTICES = 4_000_000
 _LOCK = threading.Lock()
 
 
@@ -34,7 +36,7 @@ def _prepared(token, path, options):
     ref = _tpdm.FileReference(path, options)
     with _LOCK:
         _CACHE[token] = ref
-        while len(_CACHE) > _CACHE_SIZE:
+        while len(_CACHE) > 1 and sum(r.vertices for r in _CACHE.values()) > _CACHE_VERTICES:
             _CACHE.popitem(last=False)
     return ref, True
 
