@@ -1,12 +1,12 @@
 """Batches beyond one machine, on Dask.
 
 The rows are those of `tpdm batch` (the library writes each row's CSV and JSON text, so both tools give the
-same columns and numbers). Each reference is prepared once per worker that needs it: a "prepare" task per
-reference reads and prepares it on a worker and keeps it there (an LRU cache of the worker process, keyed by
-a token that the task returns); each row's task depends on it, so Dask runs the rows where the reference is;
-a row that runs elsewhere (work stealing, a restarted worker) prepares the reference itself. Files are read
-by the workers by path (a shared file system). A worker that dies loses its tasks, which Dask runs again on
-the others: the batch still gives every row.
+same columns and numbers). A task is a chunk of up to CHUNK rows of one reference; a worker process keeps
+the references it prepared (an LRU cache, up to 4M vertices in all), so each reference is prepared once per
+worker that runs its rows, not once per row. Tasks have no dependencies between them: nothing moves between
+workers (Dask 2022.12's transfers of task results from a worker that died could stall a batch), and a worker
+that dies only loses its running chunks, which Dask runs again on the others: the batch still gives every
+row. Files are read by the workers by path (a shared file system).
 """
 
 import collections
@@ -47,22 +47,22 @@ def _apply_threads(options):
         _tpdm.set_thread_count(int(threads))
 
 
-def _prepare_task(token, path, options):
-    _apply_threads(options)
-    _prepared(token, path, options)
-    return token
+CHUNK = 16  # rows of one reference per task, at most
 
 
-def _row_task(token, path, distorted, extra, extra_columns, line, options):
-    """(csv line, json line, ok, prepared here): one row, as tpdm batch writes it."""
+def _rows_task(token, path, rows, extra_columns, options):
+    """[(csv line, json line, ok, prepared here)] for rows [(distorted, extra, line)] of one reference."""
     _apply_threads(options)
-    try:
-        ref, here = _prepared(token, path, options)
-        csv, js, ok = ref.row(distorted, list(extra), list(extra_columns), int(line))
-        return csv, js, ok, here
-    except Exception as e:  # an unexpected failure is the row's error, not the batch's
-        row = {"line": line, "reference": path, "distorted": distorted, "error": "%s: %s" % (type(e).__name__, e)}
-        return "", json.dumps(row) + "\n", False, False
+    out = []
+    for distorted, extra, line in rows:
+        try:
+            ref, here = _prepared(token, path, options)
+            csv, js, ok = ref.row(distorted, list(extra), list(extra_columns), int(line))
+            out.append((csv, js, ok, here))
+        except Exception as e:  # an unexpected failure is the row's error, not the batch's
+            row = {"line": line, "reference": path, "distorted": distorted, "error": "%s: %s" % (type(e).__name__, e)}
+            out.append(("", json.dumps(row) + "\n", False, False))
+    return out
 
 
 class Batch:
@@ -139,30 +139,38 @@ def batch(pairs, client=None, scheduler=None, workers=2, progress=False, on_row=
     try:
         run = uuid.uuid4().hex[:12]
         tokens = {}
-        prepares = {}
-        for ref, _, _, _ in rows:
+        by_reference = collections.OrderedDict()  # reference -> its row indices
+        for i, (ref, _, _, _) in enumerate(rows):
             if ref not in tokens:
                 tokens[ref] = "tpdm-ref-%s-%d" % (run, len(tokens))
-                prepares[ref] = client.submit(_prepare_task, tokens[ref], ref, options, key=tokens[ref], pure=False)
-        futures = []
-        index = {}
-        for i, (ref, dist, extra, line) in enumerate(rows):
-            f = client.submit(_row_task, prepares[ref], ref, dist, extra, extra_columns, line, options,
-                              key="tpdm-row-%s-%d" % (run, i), pure=False)
-            futures.append(f)
-            index[f.key] = i
+                by_reference[ref] = []
+            by_reference[ref].append(i)
+        # Chunks of at most CHUNK rows, and at least one per worker when a reference has enough rows.
+        n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+        chunks = {}
+        for ref, indices in by_reference.items():
+            size = max(1, min(CHUNK, -(-len(indices) // n_workers)))
+            chunks[ref] = [indices[k:k + size] for k in range(0, len(indices), size)]
+        futures, parts_of = [], {}
+        for r, (ref, parts) in enumerate(chunks.items()):
+            for k, part in enumerate(parts):
+                f = client.submit(_rows_task, tokens[ref], ref, [(rows[i][1], rows[i][2], rows[i][3]) for i in part],
+                                  extra_columns, options, key="tpdm-rows-%s-%d-%d" % (run, r, k), pure=False)
+                futures.append(f)
+                parts_of[f.key] = part
         results = [None] * len(rows)
         done = 0
         for f in as_completed(futures):
-            i = index[f.key]
-            results[i] = f.result()
-            done += 1
-            if progress:
-                print("tpdm batch: [%d/%d] %s" % (done, len(rows), rows[i][1]), file=sys.stderr, flush=True)
-            if on_row is not None:
-                on_row(i, json.loads(results[i][1]))
+            part = parts_of[f.key]
+            for i, r in zip(part, f.result()):
+                results[i] = r
+                done += 1
+                if progress:
+                    print("tpdm batch: [%d/%d] %s" % (done, len(rows), rows[i][1]), file=sys.stderr, flush=True)
+                if on_row is not None:
+                    on_row(i, json.loads(r[1]))
         out = Batch(header, results)
-        out.prepared = len(tokens) + sum(1 for r in results if r[3])
+        out.prepared = sum(1 for r in results if r[3])
         return out
     finally:
         if own_client:
