@@ -63,7 +63,9 @@ add_library(tpdm
   src/psychometric.cpp
   src/components.cpp
   src/compare.cpp
+  src/colormap.cpp
   src/distance_map.cpp
+  src/render.cpp
   src/distortion.cpp
   src/smoothing.cpp
   src/quantization.cpp
@@ -113,6 +115,7 @@ add_executable(tpdm_cli
   apps/calibrate_command.cpp
   apps/batch_command.cpp
   apps/eval_command.cpp
+  apps/render_command.cpp
   apps/demo_command.cpp
 )
 set_target_properties(tpdm_cli PROPERTIES OUTPUT_NAME tpdm)

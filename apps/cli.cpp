@@ -221,6 +221,46 @@ void add_metric_options(CLI::App* cmd, CompareOptions& o) {
   cmd->add_flag("--weld", o.weld, "merge coincident vertices of both meshes first (as Metro's -L); off by default");
 }
 
+void add_picture_options(CLI::App* cmd, PictureArgs& a, bool colormap) {
+  cmd->add_option("--view", a.view, "front, back, left, right, top, bottom, iso or all (a grid of the seven)")
+      ->check(CLI::IsMember({"front", "back", "left", "right", "top", "bottom", "iso", "all"}))
+      ->capture_default_str();
+  cmd->add_option("--size", a.size, "WIDTHxHEIGHT of the picture, 64 to 8192 each (default by layout)");
+  if (colormap)
+    cmd->add_option("--colormap", a.colormap, "perceptual (the default: lightness rising steadily), jet (the paper's) or gray")
+        ->check(CLI::IsMember({"perceptual", "jet", "gray"}))
+        ->capture_default_str();
+  cmd->add_option("--title", a.title, "the title line (default: the files and the numbers)")
+      ->each([&a](const std::string&) { a.title_given = true; });
+  cmd->add_option("--supersample", a.supersample, "samples per pixel along each axis (anti-aliasing), 1 to 4")
+      ->check(int_range(1, 4))
+      ->capture_default_str();
+  cmd->add_flag("--no-colour-bar", a.no_colour_bar, "no colour bar under the picture");
+}
+
+Colormap colormap_of(const PictureArgs& a) { return *parse_colormap(a.colormap); }
+
+RenderOptions render_options(const PictureArgs& a, int width, int height) {
+  RenderOptions o;
+  o.width = width;
+  o.height = height;
+  if (!a.size.empty()) {
+    int w = 0, h = 0;
+    char x = 0, rest = 0;
+    if (std::sscanf(a.size.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 64 ||
+        w > 8192 || h < 64 || h > 8192)
+      usage_error("--size " + a.size + ": expected WIDTHxHEIGHT, each 64 to 8192 (e.g. 1024x1024)");
+    o.width = w;
+    o.height = h;
+  }
+  o.view = *parse_view(a.view);
+  o.colormap = colormap_of(a);
+  o.title = a.title;
+  o.supersample = a.supersample;
+  o.colour_bar = !a.no_colour_bar;
+  return o;
+}
+
 void put_number(std::string& out, double x) {
   if (!std::isfinite(x)) {
     out += std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf";

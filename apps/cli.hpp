@@ -13,6 +13,7 @@
 #include "tpdm/batch.hpp"
 #include "tpdm/compare.hpp"
 #include "tpdm/io.hpp"
+#include "tpdm/render.hpp"
 
 namespace tpdm::app {
 
@@ -85,6 +86,18 @@ CLI::Validator int_range(long long lo, long long hi);
 // The metric's constants as options (--radius-ratio ... --no-component-fix).
 void add_curvature_options(CLI::App* cmd, CompareOptions& o);
 void add_metric_options(CLI::App* cmd, CompareOptions& o);
+
+// Pictures (tpdm render, compare --png): view, size, colour map, title, supersampling.
+struct PictureArgs {
+  std::string view = "iso", size, colormap = "perceptual", title;
+  int supersample = 2;
+  bool no_colour_bar = false;
+  bool title_given = false;
+};
+void add_picture_options(CLI::App* cmd, PictureArgs& a, bool colormap = true);
+// The render options of the arguments; `width, height` when --size is not given.
+RenderOptions render_options(const PictureArgs& a, int width, int height);
+Colormap colormap_of(const PictureArgs& a);
 
 // Shortest form that reads back to the same double.
 void put_number(std::string& out, double x);

@@ -18,5 +18,6 @@ Runner add_calibrate(CLI::App& app, Context& ctx);     // calibrate_command.cpp
 Runner add_batch(CLI::App& app, Context& ctx);         // batch_command.cpp
 Runner add_eval(CLI::App& app, Context& ctx);          // eval_command.cpp
 Runner add_demo(CLI::App& app, Context& ctx);          // demo_command.cpp
+Runner add_render(CLI::App& app, Context& ctx);        // render_command.cpp
 
 }  // namespace tpdm::app

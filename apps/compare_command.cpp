@@ -12,6 +12,7 @@
 #include "tpdm/error.hpp"
 #include "tpdm/parallel.hpp"
 #include "tpdm/records.hpp"
+#include "tpdm/render.hpp"
 #include "tpdm/statistics.hpp"
 
 namespace tpdm::app {
@@ -28,7 +29,9 @@ struct CompareArgs {
   std::string csv, map, per_vertex, frames;
   std::string map_metric = "tpdm";
   bool map_metric_given = false;
-  std::vector<double> map_range;  // empty or {lo, hi}
+  std::vector<double> map_range;  // empty or {lo, hi}, for --map and --png
+  std::string png;
+  PictureArgs picture;
   CompareOptions options;
   CLI::Option* samples_option = nullptr;
 };
@@ -153,6 +156,8 @@ class CompareCommand {
     c->add_option("--map-metric", a_.map_metric, "what the map colours: tpdm (LTPDM) or hausdorff (distance to the distorted surface)")
         ->check(CLI::IsMember({"tpdm", "hausdorff"}))
         ->each([this](const std::string&) { a_.map_metric_given = true; });
+    c->add_option("--png", a_.png, "write a picture: reference, distorted and map side by side (--view all: the map from seven sides); %d numbers it per row");
+    add_picture_options(c, a_.picture);
     c->add_option("--per-vertex", a_.per_vertex,
                   "write one CSV row per reference vertex: LTPDM, LTD, RW_gamma, RW_kappa, distance; - for standard output");
     c->add_option("--metrics", a_.metrics, "any of tpdm,hausdorff,rms")->capture_default_str();
@@ -190,23 +195,25 @@ void CompareCommand::check_combinations() {
   if (!a_.frames.empty() && !has_number_pattern(a_.meshes[1]))
     usage_error("--frames: DIST " + a_.meshes[1] + " has no frame number pattern (%d, %04d)");
   if (many_) {
-    for (const auto& [option, path] : {std::pair<std::string, std::string>{"--map", a_.map}, {"--per-vertex", a_.per_vertex}})
+    for (const auto& [option, path] : {std::pair<std::string, std::string>{"--map", a_.map}, {"--per-vertex", a_.per_vertex}, {"--png", a_.png}})
       if (!path.empty() && path != "-" && !has_number_pattern(path))
         usage_error(option + " " + path + ": with several distorted meshes, give a pattern with %d (one file per row)");
     if (a_.per_vertex == "-") usage_error("--per-vertex -: with several distorted meshes, give a file pattern with %d");
   }
   if (std::count(a_.meshes.begin(), a_.meshes.end(), "-") > 1) usage_error("standard input ('-') can be read once only");
   if (!a_.map_range.empty()) {
-    if (a_.map.empty()) usage_error("--map-range is given without --map");
+    if (a_.map.empty() && a_.png.empty()) usage_error("--map-range is given without --map or --png");
     if (!(std::isfinite(a_.map_range[0]) && std::isfinite(a_.map_range[1]) && a_.map_range[0] < a_.map_range[1]))
       usage_error("--map-range LO HI needs finite LO < HI");
   }
-  if (!a_.map.empty() && a_.map_metric == "tpdm" && !tpdm) {
+  if ((!a_.map.empty() || !a_.png.empty()) && a_.map_metric == "tpdm" && !tpdm) {
     if (a_.map_metric_given) usage_error("--map-metric tpdm needs tpdm in --metrics");
     a_.map_metric = "hausdorff";
     warn(ctx_, "--map colours the distance to the distorted surface (tpdm is not among --metrics)");
   }
-  if (a_.map_metric_given && a_.map.empty()) warn(ctx_, "--map-metric is ignored without --map");
+  if (a_.map_metric_given && a_.map.empty() && a_.png.empty()) warn(ctx_, "--map-metric is ignored without --map or --png");
+  if (a_.png.empty() && (a_.picture.title_given || !a_.picture.size.empty() || a_.picture.view != "iso"))
+    warn(ctx_, "--view, --size and --title are ignored without --png");
   if (a_.samples_option->count() > 0 && !geometric)
     warn(ctx_, "--samples-per-face is ignored without hausdorff or rms in --metrics");
   if (a_.json && a_.csv == "-") usage_error("--json and --csv - both print to standard output: give --csv a file");
@@ -214,7 +221,8 @@ void CompareCommand::check_combinations() {
   if (a_.csv == "-" && a_.per_vertex == "-") usage_error("--csv - and --per-vertex - both print to standard output");
   po_.metrics = metrics_;
   po_.compare = a_.options;
-  po_.compare.details = tpdm && (!a_.per_vertex.empty() || (!a_.map.empty() && a_.map_metric == "hausdorff"));
+  po_.compare.details = tpdm && (!a_.per_vertex.empty() || ((!a_.map.empty() || !a_.png.empty()) && a_.map_metric == "hausdorff"));
+  if (!a_.png.empty()) validate(render_options(a_.picture, 1536, 720));
   po_.sampling = a_.sampling;
   po_.read = ctx_.read_options();
 }
@@ -223,17 +231,33 @@ void CompareCommand::write_row_outputs(const PairResult& r, const Mesh& ref, con
                                        std::map<std::string, std::string>& written) {
   if (!r.error.empty()) return;
   std::vector<double> distances;  // per reference vertex, when TPDM's matching did not give them
-  const bool need_distances = !r.tpdm && (!a_.per_vertex.empty() || !a_.map.empty());
+  const bool need_distances = !r.tpdm && (!a_.per_vertex.empty() || !a_.map.empty() || !a_.png.empty());
   if (need_distances) distances = vertex_distances(ref, dist);
+  const std::vector<double>* values = !a_.map.empty() || !a_.png.empty() ? &map_values(r, a_.map_metric, distances) : nullptr;
+  double top = 0;
+  if (values)
+    for (double x : *values) top = std::max(top, x);
+  const double lo = a_.map_range.empty() ? 0.0 : a_.map_range[0];
+  const double hi = a_.map_range.empty() ? (top > 0 ? top : 1.0) : a_.map_range[1];
   if (!a_.map.empty()) {
     const std::string path = many_ ? number_path(a_.map, number) : a_.map;
-    const std::vector<double>& values = map_values(r, a_.map_metric, distances);
-    double top = 0;
-    for (double x : values) top = std::max(top, x);
-    const double lo = a_.map_range.empty() ? 0.0 : a_.map_range[0];
-    const double hi = a_.map_range.empty() ? top : a_.map_range[1];
-    write_distance_map(ref, values, lo, hi, path);
+    write_distance_map(ref, *values, lo, hi, path, colormap_of(a_.picture));
     written["map"] = path;
+  }
+  if (!a_.png.empty()) {
+    const std::string path = many_ ? number_path(a_.png, number) : a_.png;
+    const bool grid = a_.picture.view == "all";
+    RenderOptions o = render_options(a_.picture, grid ? 1536 : 1536, grid ? 900 : 720);
+    o.lo = lo, o.hi = hi;
+    o.value_name = a_.map_metric == "hausdorff" ? "distance to the distorted surface" : "LTPDM";
+    if (!a_.picture.title_given) {
+      char numbers[160] = "";
+      if (r.tpdm) std::snprintf(numbers, sizeof numbers, ": TPDM %.4g, score %.3f", r.tpdm->tpdm, r.tpdm->score);
+      else if (r.distances) std::snprintf(numbers, sizeof numbers, ": Hausdorff %.4g", r.distances->hausdorff);
+      o.title = r.reference.file + " | " + r.distorted.file + numbers;
+    }
+    write_png(grid ? render_map(ref, *values, o) : render_side_by_side(ref, dist, *values, o), path);
+    written["png"] = path;
   }
   if (!a_.per_vertex.empty()) {
     const std::string path = many_ ? number_path(a_.per_vertex, number) : a_.per_vertex;
@@ -245,7 +269,7 @@ void CompareCommand::write_row_outputs(const PairResult& r, const Mesh& ref, con
 int CompareCommand::run() {
   check_combinations();
   std::vector<std::string> inputs(a_.meshes.begin(), a_.meshes.end());
-  check_outputs({{"--csv", a_.csv}, {"--map", a_.map}, {"--per-vertex", a_.per_vertex}}, inputs);
+  check_outputs({{"--csv", a_.csv}, {"--map", a_.map}, {"--per-vertex", a_.per_vertex}, {"--png", a_.png}}, inputs);
   return many_ ? run_many() : run_one();
 }
 

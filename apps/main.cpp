@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
   add(add_calibrate);
   add(add_batch);
   add(add_eval);
+  add(add_render);
   add(add_demo);
 
   int code = kOk;

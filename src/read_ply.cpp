@@ -310,9 +310,18 @@ bool read_plain_binary(std::string_view bytes, const Header& h, const Layout& l,
 
 }  // namespace
 
-Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* report) {
+Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* report, const std::string& values) {
   const Header h = parse_header(bytes, name);
   const Layout l = find_layout(h, name);
+  // The vertex property asked for (a map's "quality"), read by the general reader.
+  int value_property = -1;
+  if (!values.empty()) {
+    const PlyElement& ve = h.elements[static_cast<std::size_t>(l.vertex_element)];
+    for (std::size_t k = 0; k < ve.properties.size(); ++k)
+      if (!ve.properties[k].is_list && ve.properties[k].name == values) value_property = static_cast<int>(k);
+    if (value_property < 0) throw_input_error(name, ve.line, "the PLY vertex element has no property '" + values + "'");
+  }
+  std::vector<double> vertex_values;
   if (h.format != Header::Format::ascii) {
     // Fixed-size parts alone must fit in the file: refuse absurd counts before allocating.
     std::size_t minimum = 0;
@@ -329,7 +338,7 @@ Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* repo
   const std::size_t nf = l.face_element >= 0 ? h.elements[static_cast<std::size_t>(l.face_element)].count : 0;
   require_memory(nv * sizeof(Vec3) + 2 * nf * sizeof(Triangle), name, "the mesh its header announces");
   MeshBuilder builder(name);
-  if (read_plain_binary(bytes, h, l, builder)) return builder.finish(report);
+  if (value_property < 0 && read_plain_binary(bytes, h, l, builder)) return builder.finish(report);
   builder.reserve(nv, nf * 2);
   ValueSource src(bytes, h, name);
   std::vector<Index> polygon;
@@ -347,6 +356,7 @@ Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* repo
           const bool coordinate = is_vertex && (ki == l.x || ki == l.y || ki == l.z);
           const double v = src.next(prop.type, coordinate ? "a vertex coordinate" : "a property value", coordinate);
           if (coordinate) p[ki == l.x ? 0 : ki == l.y ? 1 : 2] = v;
+          if (is_vertex && ki == value_property) vertex_values.push_back(v);
           continue;
         }
         const double count = src.next(prop.count_type, "a list count", true);
@@ -375,7 +385,9 @@ Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* repo
       if (is_vertex) builder.add_point(p);
     }
   }
-  return builder.finish(report);
+  Mesh mesh = builder.finish(report);
+  if (report) report->vertex_values = std::move(vertex_values);
+  return mesh;
 }
 
 }  // namespace tpdm::detail

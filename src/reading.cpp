@@ -210,13 +210,16 @@ const char* format_name(MeshFormat format) {
   return "?";
 }
 
-Mesh parse_mesh(std::string_view bytes, MeshFormat format, const std::string& name, ReadReport* report) {
+Mesh parse_mesh(std::string_view bytes, MeshFormat format, const std::string& name, ReadReport* report,
+                const ReadOptions& options) {
   // A UTF-8 byte-order mark is skipped in the text formats (STL decides for itself: binary or not).
   const std::string_view text = bytes.substr(detail::bom_size(bytes));
+  if (!options.vertex_values.empty() && format != MeshFormat::ply)
+    throw_input_error(name, 0, "per-vertex values ('" + options.vertex_values + "') are read from PLY files only");
   switch (format) {
     case MeshFormat::off: return detail::parse_off(text, name, report);
     case MeshFormat::obj: return detail::parse_obj(text, name, report);
-    case MeshFormat::ply: return detail::parse_ply(text, name, report);
+    case MeshFormat::ply: return detail::parse_ply(text, name, report, options.vertex_values);
     case MeshFormat::stl: return detail::parse_stl(bytes, name, report);
   }
   throw Error(ErrorCode::internal, "unknown mesh format");
@@ -304,7 +307,7 @@ Mesh read_mesh(const std::string& path, ReadReport* report, const ReadOptions& o
   if (path == "-") {
     const std::string name = "standard input";
     const std::string bytes = read_stream(STDIN_FILENO, name, options.stream_limit);
-    return parse_mesh(bytes, options.format ? *options.format : detail::detect_format(bytes, name), name, report);
+    return parse_mesh(bytes, options.format ? *options.format : detail::detect_format(bytes, name), name, report, options);
   }
   Fd file;
   file.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -314,11 +317,11 @@ Mesh read_mesh(const std::string& path, ReadReport* report, const ReadOptions& o
   if (S_ISDIR(st.st_mode)) throw_input_error(path, 0, "is a directory, not a mesh file");
   if (S_ISREG(st.st_mode) && st.st_size > 0) {
     const MappedFile map(file.fd, static_cast<std::size_t>(st.st_size));
-    if (map.ok()) return parse_mesh(map.bytes(), format_of(path, map.bytes(), options), path, report);
+    if (map.ok()) return parse_mesh(map.bytes(), format_of(path, map.bytes(), options), path, report, options);
   }
   // Pipes, devices, empty files, or no mapping: read through, up to the limit.
   const std::string bytes = read_stream(file.fd, path, options.stream_limit);
-  return parse_mesh(bytes, format_of(path, bytes, options), path, report);
+  return parse_mesh(bytes, format_of(path, bytes, options), path, report, options);
 }
 
 }  // namespace tpdm

@@ -172,7 +172,7 @@ MeshFormat detect_format(std::string_view bytes, const std::string& name);
 
 Mesh parse_off(std::string_view bytes, const std::string& name, ReadReport* report);
 Mesh parse_obj(std::string_view bytes, const std::string& name, ReadReport* report);
-Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* report);
+Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* report, const std::string& values = "");
 Mesh parse_stl(std::string_view bytes, const std::string& name, ReadReport* report);
 
 }  // namespace tpdm::detail

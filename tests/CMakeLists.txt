@@ -27,6 +27,8 @@ add_executable(tpdm_tests
   test_psychometric.cpp
   test_quantization_command.cpp
   test_reading.cpp
+  test_render.cpp
+  test_render_command.cpp
   test_roughness.cpp
   test_statistics.cpp
   test_surface_distance.cpp

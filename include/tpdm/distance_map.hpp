@@ -1,6 +1,6 @@
 // The per-vertex distance map (paper Fig. 7) as a PLY file that MeshLab
 // opens: the reference mesh, a float "quality" per vertex (LTPDM) and
-// red/green/blue colours from a blue-to-red ramp.
+// red/green/blue colours from a colour map (colormap.hpp).
 #pragma once
 
 #include <array>
@@ -8,22 +8,18 @@
 #include <string>
 #include <vector>
 
+#include "tpdm/colormap.hpp"
 #include "tpdm/mesh.hpp"
 
 namespace tpdm {
 
-using Rgb = std::array<std::uint8_t, 3>;
+// Colours of `values` mapped linearly from [lo, hi] onto the colour map.
+std::vector<Rgb> colourise(const std::vector<double>& values, double lo, double hi,
+                           Colormap map = Colormap::perceptual);
 
-// Ramp from blue (t = 0) through cyan, green and yellow to red (t = 1);
-// t is clamped to [0, 1].
-Rgb colour_ramp(double t);
-
-// Colours of `values` mapped linearly from [lo, hi] onto the ramp.
-std::vector<Rgb> colourise(const std::vector<double>& values, double lo, double hi);
-
-// Binary little-endian PLY with x, y, z, quality, red, green, blue.
-// Throws tpdm::Error (output) when the file cannot be written.
+// Binary little-endian PLY with x, y, z, quality, red, green, blue, written
+// atomically. Throws tpdm::Error (output) when the file cannot be written.
 void write_distance_map(const Mesh& mesh, const std::vector<double>& values, double lo, double hi,
-                        const std::string& path);
+                        const std::string& path, Colormap map = Colormap::perceptual);
 
 }  // namespace tpdm

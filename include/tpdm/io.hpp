@@ -19,6 +19,7 @@ struct ReadReport {
   std::size_t degenerate_dropped = 0;   // triangles with a repeated index or zero area
   std::size_t unreferenced_vertices = 0;
   std::vector<std::string> warnings;    // one line each, ready to print
+  std::vector<double> vertex_values;    // with ReadOptions::vertex_values: one per vertex
 };
 
 struct ReadOptions {
@@ -30,6 +31,9 @@ struct ReadOptions {
   // this many bytes (a link to /dev/zero would never end). Regular files
   // are mapped in memory whatever their size.
   std::size_t stream_limit = std::size_t{4} << 30;
+  // A PLY vertex property to return in ReadReport::vertex_values (a map's
+  // "quality"); "" for none. A file without it is an input error.
+  std::string vertex_values;
 };
 
 // Reads a mesh file; "-" is standard input. Throws tpdm::Error (bad_input)
@@ -50,9 +54,10 @@ struct MeshPair {
 };
 MeshPair read_mesh_pair(const std::string& first, const std::string& second, const ReadOptions& options = {});
 
-// Parses a file already in memory; `name` is used in messages.
+// Parses a file already in memory; `name` is used in messages (of `options`,
+// only vertex_values is used).
 Mesh parse_mesh(std::string_view bytes, MeshFormat format, const std::string& name,
-                ReadReport* report = nullptr);
+                ReadReport* report = nullptr, const ReadOptions& options = {});
 
 // Format from the extension of `path` (case-insensitive); throws bad_input when unknown.
 MeshFormat format_from_path(const std::string& path);

@@ -23,6 +23,7 @@
 // applications (Sec. 4.2), many pairs, subjective databases, results as text.
 #include "tpdm/applications.hpp"
 #include "tpdm/batch.hpp"
+#include "tpdm/colormap.hpp"
 #include "tpdm/distance_map.hpp"
 #include "tpdm/distortion.hpp"
 #include "tpdm/evaluation.hpp"
@@ -30,6 +31,7 @@
 #include "tpdm/metrics.hpp"
 #include "tpdm/parallel.hpp"
 #include "tpdm/records.hpp"
+#include "tpdm/render.hpp"
 #include "tpdm/statistics.hpp"
 #include "tpdm/surface_distance.hpp"
 #include "tpdm/validation.hpp"
