@@ -1,6 +1,7 @@
 // tpdm_bench: wall time of every stage of TPDM, peak memory and throughput on
 // generated meshes of 10k to 4M vertices; the growth of the curvature stage
-// with the ball population; scaling at a fixed population; thread speed-up.
+// with the ball population; scaling at a fixed population; thread speed-up;
+// a picture of a 1M-triangle map; vertices of very high valence.
 // Not a test: run it by hand (README, "Benchmark").
 #include <spawn.h>
 #include <sys/resource.h>
@@ -162,7 +163,8 @@ int main(int argc, char** argv) {
   std::string sizes_arg = "10k,100k,1M,4M", json_path, dir = (std::filesystem::temp_directory_path() / "tpdm_bench").string();
   std::size_t sweep_size = 1000000, retri_max = 1000000;
   std::string scaling_arg = "100k,4M";
-  bool sweep = true, scaling = true, threads_check = true;
+  bool sweep = true, scaling = true, threads_check = true, render = true, hubs = true;
+  std::size_t hub_size = 200000;
   int repeats = 3;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -176,12 +178,17 @@ int main(int argc, char** argv) {
     else if (a == "--no-sweep") sweep = false;
     else if (a == "--no-scaling") scaling = false;
     else if (a == "--no-threads") threads_check = false;
+    else if (a == "--no-render") render = false;
+    else if (a == "--no-hubs") hubs = false;
+    else if (a == "--hub-size") hub_size = parse_sizes(next()).at(0);
+    else if (a == "--only-render-hubs") sizes_arg.clear(), sweep = scaling = threads_check = false;
     else if (a == "--repeats") repeats = std::max(1, std::atoi(next().c_str()));
     else {
       std::printf("usage: tpdm_bench [--sizes 10k,100k,1M,4M] [--json OUT] [--dir TMP] [--sweep-size 1M]\n"
                   "                  [--retriangulated-max 1M] (largest size also compared re-triangulated)\n"
                   "                  [--scaling-sizes 100k,4M] [--no-sweep] [--no-scaling] [--no-threads]\n"
-                  "                  [--repeats 3] (curvature timings of the sweep, scaling and thread check: min of N)\n");
+                  "                  [--repeats 3] (curvature timings of the sweep, scaling and thread check: min of N)\n"
+                  "                  [--no-render] [--no-hubs] [--hub-size 200k] [--only-render-hubs]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -191,9 +198,10 @@ int main(int argc, char** argv) {
   std::printf("tpdm_bench: %d threads, files in %s\n\n", threads, dir.c_str());
 
   // 1. Every stage, per size, end to end from binary PLY files.
-  std::printf("%9s %6s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %9s %8s\n", "vertices", "ball", "read", "curv_r",
+  if (!sizes_arg.empty())
+    std::printf("%9s %6s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %9s %8s\n", "vertices", "ball", "read", "curv_r",
               "curv_d", "rough", "match", "dist", "comp", "map", "compare", "total", "Mvert/s", "peak_MB");
-  for (std::size_t n : parse_sizes(sizes_arg)) {
+  for (std::size_t n : sizes_arg.empty() ? std::vector<std::size_t>{} : parse_sizes(sizes_arg)) {
     const std::string ref_path = dir + "/ref.ply", dist_path = dir + "/dist.ply", retri_path = dir + "/retri.ply";
     json size = {{"requested", n}};
     {
@@ -312,6 +320,61 @@ int main(int argc, char** argv) {
                 rn.tpdm);
     report["threads_check"] = {{"vertices", ref.points.size()}, {"one_thread", one}, {"threads", threads},
                                {"many_threads", many}, {"identical", same}, {"repeats", repeats}};
+  }
+
+  // 5. A picture: a map of 1M triangles at 1024x1024 (issue 15), and the
+  // side by side of three such panels; the PNG encoding on its own.
+  if (render) {
+    const Mesh m = bench::bumpy_torus_of_size(500000);
+    std::vector<double> values(m.points.size());
+    for (std::size_t v = 0; v < values.size(); ++v)
+      values[v] = std::abs(std::sin(7 * m.points[v].x()) * std::cos(5 * m.points[v].y()));
+    RenderOptions o;
+    o.title = "bench";
+    Image img;
+    const double map = min_timed(repeats, [&] { img = render_map(m, values, o); });
+    std::string png;
+    const double encode = min_timed(repeats, [&] { png = encode_png(img); });
+    const double side = min_timed(repeats, [&] { img = render_side_by_side(m, m, values, o); });
+    o.view = View::all;
+    const double grid = min_timed(repeats, [&] { img = render_map(m, values, o); });
+    std::printf("\npicture of %zu triangles at %dx%d (supersampled %dx): map %.3f s, PNG encoding %.3f s (%zu kB), "
+                "side by side %.3f s, grid of views %.3f s\n",
+                m.triangles.size(), o.width, o.height, o.supersample, map, encode, png.size() / 1024, side, grid);
+    report["render"] = {{"triangles", m.triangles.size()}, {"width", o.width}, {"height", o.height},
+                        {"map_seconds", map}, {"png_seconds", encode}, {"side_by_side_seconds", side},
+                        {"grid_seconds", grid}};
+  }
+
+  // 6. Vertices of very high valence (issue 19): an n-gon (ear cut on
+  // reading) and a fan of n triangles around one vertex, each against itself.
+  if (hubs) {
+    const int n = static_cast<int>(hub_size);
+    std::string gon = "OFF\n" + std::to_string(n) + " 1 0\n";
+    std::string fan = "OFF\n" + std::to_string(n + 1) + " " + std::to_string(n) + " 0\n0 0 0\n";
+    for (int i = 0; i < n; ++i) {
+      char p[64];
+      std::snprintf(p, sizeof p, "%.17g %.17g 0\n", std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n));
+      gon += p;
+      fan += p;
+    }
+    gon += std::to_string(n);
+    for (int i = 0; i < n; ++i) gon += " " + std::to_string(i);
+    gon += "\n";
+    for (int i = 0; i < n; ++i) fan += "3 0 " + std::to_string(1 + i) + " " + std::to_string(1 + (i + 1) % n) + "\n";
+    json rows = json::array();
+    std::printf("\nvertices of high valence, each mesh against itself\n%10s %10s %10s %10s %10s\n", "mesh", "vertices",
+                "ball", "read", "compare");
+    for (const auto& [name, text] : {std::pair{"n-gon", &gon}, std::pair{"fan", &fan}}) {
+      Mesh m;
+      const double read = timed([&] { m = parse_mesh(*text, MeshFormat::off, "hub.off"); });
+      CompareResult r;
+      const double c = timed([&] { r = compare(m, m); });
+      std::printf("%10s %10zu %10.1f %10.3f %10.3f\n", name, m.points.size(), r.mean_ball_vertices, read, c);
+      rows.push_back({{"mesh", name}, {"vertices", m.points.size()}, {"ball", r.mean_ball_vertices},
+                      {"read_seconds", read}, {"compare_seconds", c}, {"tpdm", r.tpdm}});
+    }
+    report["hubs"] = rows;
   }
 
   if (!json_path.empty()) {
