@@ -66,6 +66,7 @@ add_library(tpdm
   src/colormap.cpp
   src/distance_map.cpp
   src/render.cpp
+  src/report.cpp
   src/distortion.cpp
   src/smoothing.cpp
   src/quantization.cpp
@@ -83,6 +84,9 @@ add_library(tpdm
   src/memory_check.cpp
   src/scaling.cpp
 )
+# The report pages' own code, embedded in the library (cmake/embed_report.cmake).
+include(cmake/embed_report.cmake)
+target_include_directories(tpdm PRIVATE ${TPDM_GENERATED_DIR})
 include(GNUInstallDirs)
 target_include_directories(tpdm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

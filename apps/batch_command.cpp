@@ -1,6 +1,10 @@
 // tpdm batch PAIRS.csv: many pairs, each reference prepared once, one row each.
+#include <algorithm>
+#include <optional>
+
 #include "commands.hpp"
 #include "pair_jobs.hpp"
+#include "tpdm/output.hpp"
 #include "tpdm/records.hpp"
 
 namespace tpdm::app {
@@ -9,7 +13,7 @@ namespace {
 
 struct BatchArgs {
   std::string table;
-  std::string csv, jsonl;
+  std::string csv, jsonl, report;
   std::string metrics = "tpdm";
   bool resume = false;
   SamplingOptions sampling;
@@ -18,14 +22,19 @@ struct BatchArgs {
 
 int run_batch(const BatchArgs& a, const Context& ctx) {
   std::string csv = a.csv;
-  if (csv.empty() && a.jsonl.empty()) csv = "-";
-  check_outputs({{"--csv", csv}, {"--jsonl", a.jsonl}}, {a.table});
+  if (csv.empty() && a.jsonl.empty() && a.report.empty()) csv = "-";
+  if (a.report == "-") usage_error("--report -: give the page a file name");
+  check_outputs({{"--csv", csv}, {"--jsonl", a.jsonl}, {"--report", a.report}}, {a.table});
   const std::string file = csv != "-" && !csv.empty() ? csv : a.jsonl != "-" ? a.jsonl : "";
   if (a.resume && file.empty()) usage_error("--resume needs an output file (--csv FILE or --jsonl FILE)");
   RowsJob job;
   job.table = a.table;
   const PairTable table = read_pair_table(a.table);
   job.rows = table.rows;
+  // A report with a mos column plots each metric against it: read it first.
+  std::optional<Manifest> manifest;
+  if (!a.report.empty() && std::find(table.extra_columns.begin(), table.extra_columns.end(), "mos") != table.extra_columns.end())
+    manifest = manifest_from(table, a.table);
   job.extra_columns = table.extra_columns;
   job.options.metrics = parse_metrics(a.metrics);
   job.options.compare = a.options;
@@ -44,6 +53,14 @@ int run_batch(const BatchArgs& a, const Context& ctx) {
   }
   if (!csv.empty()) emit(csv, out_csv);
   if (!a.jsonl.empty()) emit(a.jsonl, out_json);
+  if (!a.report.empty()) {
+    // With a mos column, each metric against it (pooled, fitted), as tpdm eval.
+    std::optional<CorrelationTable> t;
+    if (manifest)
+      t = correlation_table(evaluated_rows(*manifest, records, job.options.metrics), job.options.metrics, FitMode::fitted,
+                            Overall::pooled, job.options.compare);
+    write_file_atomic(a.report, rows_report(job, records, t ? &*t : nullptr));
+  }
   if (!job.journal.empty()) std::remove(job.journal.c_str());
   if (!ctx.quiet)
     std::fprintf(stderr, "tpdm batch: %zu rows, %zu computed, %zu failed\n", records.size(), records.size() - failed, failed);
@@ -59,6 +76,8 @@ Runner add_batch(CLI::App& app, Context& ctx) {
       ->required();
   b->add_option("--csv", a->csv, "write the rows as CSV (- for standard output, the default)");
   b->add_option("--jsonl", a->jsonl, "write the rows as JSON lines (- for standard output)");
+  b->add_option("--report", a->report,
+                 "write a self-contained HTML page of the rows, sortable (with a mos column: each metric against it)");
   b->add_flag("--resume", a->resume, "skip the rows that an interrupted run wrote to OUT.partial");
   b->add_option("--metrics", a->metrics, "any of tpdm,hausdorff,rms")->capture_default_str();
   b->add_option("--samples-per-face", a->sampling.samples_per_face, "Hausdorff/RMS: points per triangle, 0 to 1000")

@@ -11,6 +11,7 @@ namespace tpdm::app {
 using Runner = std::function<int()>;
 
 Runner add_compare(CLI::App& app, Context& ctx);       // compare_command.cpp
+Runner add_report(CLI::App& app, Context& ctx);        // compare_command.cpp (compare, written as a page)
 Runner add_curvature(CLI::App& app, Context& ctx);     // curvature_command.cpp
 Runner add_degrade(CLI::App& app, Context& ctx);       // degrade_command.cpp
 Runner add_quantization(CLI::App& app, Context& ctx);  // quantization_command.cpp

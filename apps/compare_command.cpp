@@ -1,5 +1,6 @@
 // tpdm compare REF DIST [DIST ...]: TPDM (and Hausdorff, RMS) of one or many
-// distorted meshes against a reference, or of a sequence of frames.
+// distorted meshes against a reference, or of a sequence of frames; and
+// tpdm report REF DIST -o PAGE.html, the same comparison written as a page.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +13,9 @@
 #include "tpdm/error.hpp"
 #include "tpdm/parallel.hpp"
 #include "tpdm/records.hpp"
+#include "tpdm/output.hpp"
 #include "tpdm/render.hpp"
+#include "tpdm/report.hpp"
 #include "tpdm/statistics.hpp"
 
 namespace tpdm::app {
@@ -30,7 +33,8 @@ struct CompareArgs {
   std::string map_metric = "tpdm";
   bool map_metric_given = false;
   std::vector<double> map_range;  // empty or {lo, hi}, for --map and --png
-  std::string png;
+  std::string png, report;
+  std::size_t display_triangles = PairReportOptions{}.display_triangles;
   PictureArgs picture;
   CompareOptions options;
   CLI::Option* samples_option = nullptr;
@@ -141,13 +145,27 @@ std::string written_json(const std::map<std::string, std::string>& written) {
 
 class CompareCommand {
  public:
-  CompareCommand(CLI::App& app, Context& ctx) : ctx_(ctx) {
-    CLI::App* c = app.add_subcommand("compare", "TPDM between a reference mesh and one or more distorted ones");
-    c->add_option("MESHES", a_.meshes,
-                  "REF DIST [DIST ...]: the reference, then distorted meshes (.off .obj .ply .stl, '-' for standard "
-                  "input); with --frames, patterns such as ref_%04d.ply dist_%04d.ply")
-        ->required()
-        ->expected(2, -1);
+  // `report`: the command `tpdm report REF DIST -o PAGE.html` (one pair,
+  // the page required), otherwise `tpdm compare`.
+  CompareCommand(CLI::App& app, Context& ctx, bool report) : ctx_(ctx), report_command_(report) {
+    CLI::App* c = report ? app.add_subcommand("report", "a self-contained HTML page of one comparison (3D views, numbers, plots)")
+                         : app.add_subcommand("compare", "TPDM between a reference mesh and one or more distorted ones");
+    if (report) {
+      c->add_option("MESHES", a_.meshes, "REF DIST: the reference and the distorted mesh (.off .obj .ply .stl, '-' for standard input)")
+          ->required()
+          ->expected(2);
+      c->add_option("-o,--output", a_.report, "the page to write (HTML; opens in a browser with no network)")->required();
+    } else {
+      c->add_option("MESHES", a_.meshes,
+                    "REF DIST [DIST ...]: the reference, then distorted meshes (.off .obj .ply .stl, '-' for standard "
+                    "input); with --frames, patterns such as ref_%04d.ply dist_%04d.ply")
+          ->required()
+          ->expected(2, -1);
+      c->add_option("--report", a_.report, "write a self-contained HTML page (3D views, numbers, plots); %d numbers it per row");
+    }
+    c->add_option("--display-triangles", a_.display_triangles,
+                  "report: meshes above this many triangles are simplified for display only (0: never)")
+        ->check(int_range(0, 1000000000))->capture_default_str();
     c->add_flag("--json", a_.json, "print JSON instead of the summary (an array with several distorted meshes)");
     c->add_option("--csv", a_.csv, "write one CSV row per distorted mesh (the columns of tpdm batch); - for standard output");
     c->add_option("--map", a_.map, "write the map on the reference as PLY (quality + colours); %d numbers it per row");
@@ -180,6 +198,7 @@ class CompareCommand {
   int run_many();
 
   Context& ctx_;
+  bool report_command_ = false;
   CompareArgs a_;
   std::vector<MetricKind> metrics_;
   PairOptions po_;
@@ -195,23 +214,26 @@ void CompareCommand::check_combinations() {
   if (!a_.frames.empty() && !has_number_pattern(a_.meshes[1]))
     usage_error("--frames: DIST " + a_.meshes[1] + " has no frame number pattern (%d, %04d)");
   if (many_) {
-    for (const auto& [option, path] : {std::pair<std::string, std::string>{"--map", a_.map}, {"--per-vertex", a_.per_vertex}, {"--png", a_.png}})
+    for (const auto& [option, path] : {std::pair<std::string, std::string>{"--map", a_.map}, {"--per-vertex", a_.per_vertex},
+                                       {"--png", a_.png}, {"--report", a_.report}})
       if (!path.empty() && path != "-" && !has_number_pattern(path))
         usage_error(option + " " + path + ": with several distorted meshes, give a pattern with %d (one file per row)");
     if (a_.per_vertex == "-") usage_error("--per-vertex -: with several distorted meshes, give a file pattern with %d");
   }
   if (std::count(a_.meshes.begin(), a_.meshes.end(), "-") > 1) usage_error("standard input ('-') can be read once only");
+  if (a_.report == "-") usage_error("--report -: give the page a file name");
+  const bool pictures = !a_.map.empty() || !a_.png.empty() || !a_.report.empty();
   if (!a_.map_range.empty()) {
-    if (a_.map.empty() && a_.png.empty()) usage_error("--map-range is given without --map or --png");
+    if (!pictures) usage_error("--map-range is given without --map, --png or --report");
     if (!(std::isfinite(a_.map_range[0]) && std::isfinite(a_.map_range[1]) && a_.map_range[0] < a_.map_range[1]))
       usage_error("--map-range LO HI needs finite LO < HI");
   }
-  if ((!a_.map.empty() || !a_.png.empty()) && a_.map_metric == "tpdm" && !tpdm) {
+  if (pictures && a_.map_metric == "tpdm" && !tpdm) {
     if (a_.map_metric_given) usage_error("--map-metric tpdm needs tpdm in --metrics");
     a_.map_metric = "hausdorff";
     warn(ctx_, "--map colours the distance to the distorted surface (tpdm is not among --metrics)");
   }
-  if (a_.map_metric_given && a_.map.empty() && a_.png.empty()) warn(ctx_, "--map-metric is ignored without --map or --png");
+  if (a_.map_metric_given && !pictures) warn(ctx_, "--map-metric is ignored without --map, --png or --report");
   if (a_.png.empty() && (a_.picture.title_given || !a_.picture.size.empty() || a_.picture.view != "iso"))
     warn(ctx_, "--view, --size and --title are ignored without --png");
   if (a_.samples_option->count() > 0 && !geometric)
@@ -221,7 +243,7 @@ void CompareCommand::check_combinations() {
   if (a_.csv == "-" && a_.per_vertex == "-") usage_error("--csv - and --per-vertex - both print to standard output");
   po_.metrics = metrics_;
   po_.compare = a_.options;
-  po_.compare.details = tpdm && (!a_.per_vertex.empty() || ((!a_.map.empty() || !a_.png.empty()) && a_.map_metric == "hausdorff"));
+  po_.compare.details = tpdm && (!a_.per_vertex.empty() || (pictures && a_.map_metric == "hausdorff"));
   if (!a_.png.empty()) validate(render_options(a_.picture, 1536, 720));
   po_.sampling = a_.sampling;
   po_.read = ctx_.read_options();
@@ -231,9 +253,10 @@ void CompareCommand::write_row_outputs(const PairResult& r, const Mesh& ref, con
                                        std::map<std::string, std::string>& written) {
   if (!r.error.empty()) return;
   std::vector<double> distances;  // per reference vertex, when TPDM's matching did not give them
-  const bool need_distances = !r.tpdm && (!a_.per_vertex.empty() || !a_.map.empty() || !a_.png.empty());
+  const bool pictures = !a_.map.empty() || !a_.png.empty() || !a_.report.empty();
+  const bool need_distances = !r.tpdm && (!a_.per_vertex.empty() || pictures);
   if (need_distances) distances = vertex_distances(ref, dist);
-  const std::vector<double>* values = !a_.map.empty() || !a_.png.empty() ? &map_values(r, a_.map_metric, distances) : nullptr;
+  const std::vector<double>* values = pictures ? &map_values(r, a_.map_metric, distances) : nullptr;
   double top = 0;
   if (values)
     for (double x : *values) top = std::max(top, x);
@@ -264,12 +287,24 @@ void CompareCommand::write_row_outputs(const PairResult& r, const Mesh& ref, con
     emit(path, per_vertex_csv(ref, r, distances));
     if (path != "-") written["per-vertex"] = path;
   }
+  if (!a_.report.empty()) {
+    const std::string path = many_ ? number_path(a_.report, number) : a_.report;
+    written["report"] = path;
+    PairReportOptions o;
+    o.display_triangles = a_.display_triangles;
+    o.colormap = colormap_of(a_.picture);
+    if (!a_.map_range.empty()) o.lo = lo, o.hi = hi;
+    if (a_.picture.title_given) o.title = a_.picture.title;
+    o.value_name = a_.map_metric == "hausdorff" ? "distance" : "LTPDM";
+    write_file_atomic(path, pair_report_html(ref, dist, *values, compare_json(r, po_, thread_count(), -1, written_json(written)), o));
+  }
 }
 
 int CompareCommand::run() {
   check_combinations();
   std::vector<std::string> inputs(a_.meshes.begin(), a_.meshes.end());
-  check_outputs({{"--csv", a_.csv}, {"--map", a_.map}, {"--per-vertex", a_.per_vertex}, {"--png", a_.png}}, inputs);
+  check_outputs({{"--csv", a_.csv}, {"--map", a_.map}, {"--per-vertex", a_.per_vertex}, {"--png", a_.png},
+                 {report_command_ ? "--output" : "--report", a_.report}}, inputs);
   return many_ ? run_many() : run_one();
 }
 
@@ -427,7 +462,12 @@ int CompareCommand::run_many() {
 }  // namespace
 
 Runner add_compare(CLI::App& app, Context& ctx) {
-  auto command = std::make_shared<CompareCommand>(app, ctx);
+  auto command = std::make_shared<CompareCommand>(app, ctx, false);
+  return [command] { return command->run(); };
+}
+
+Runner add_report(CLI::App& app, Context& ctx) {
+  auto command = std::make_shared<CompareCommand>(app, ctx, true);
   return [command] { return command->run(); };
 }
 

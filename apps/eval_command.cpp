@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "pair_jobs.hpp"
 #include "tpdm/evaluation.hpp"
+#include "tpdm/output.hpp"
 #include "tpdm/records.hpp"
 
 namespace tpdm::app {
@@ -18,7 +19,7 @@ struct EvalArgs {
   std::string manifest;
   std::string metrics = "tpdm";
   std::string fit = "fitted", overall = "pooled";
-  std::string csv;
+  std::string csv, report;
   bool json = false, resume = false;
   CompareOptions options;
   SamplingOptions sampling;
@@ -29,7 +30,8 @@ json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr
 
 int run_eval(const EvalArgs& a, const Context& ctx) {
   if (a.json && a.csv == "-") usage_error("--json and --csv - both print to standard output: give --csv a file");
-  check_outputs({{"--csv", a.csv}}, {a.manifest});
+  if (a.report == "-") usage_error("--report -: give the page a file name");
+  check_outputs({{"--csv", a.csv}, {"--report", a.report}}, {a.manifest});
   if (a.resume && (a.csv.empty() || a.csv == "-")) usage_error("--resume needs --csv FILE (its journal is FILE.partial)");
   const Manifest manifest = read_manifest(a.manifest);
   RowsJob job;
@@ -45,20 +47,7 @@ int run_eval(const EvalArgs& a, const Context& ctx) {
   job.resume = a.resume;
   const std::vector<RowRecord> records = run_rows(job, ctx);
 
-  // The values eval correlates, from the records (the same numbers as the outputs).
-  std::vector<EvaluatedRow> rows(records.size());
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    rows[i].row = manifest.rows[i];
-    const json j = json::parse(records[i].json);
-    if (!records[i].ok) {
-      rows[i].result.error = j.value("error", std::string("failed"));
-      continue;
-    }
-    const std::vector<MetricKind>& m = job.options.metrics;
-    if (wants(m, MetricKind::tpdm)) rows[i].value[MetricKind::tpdm] = j["tpdm"].get<double>();
-    if (wants(m, MetricKind::hausdorff)) rows[i].value[MetricKind::hausdorff] = j["hausdorff_relative"].get<double>();
-    if (wants(m, MetricKind::rms)) rows[i].value[MetricKind::rms] = j["mrms_relative"].get<double>();
-  }
+  const std::vector<EvaluatedRow> rows = evaluated_rows(manifest, records, job.options.metrics);
   const FitMode fit = a.fit == "paper" ? FitMode::paper : a.fit == "none" ? FitMode::none : FitMode::fitted;
   const Overall overall = a.overall == "per-model-average" ? Overall::per_model_average : Overall::pooled;
   const CorrelationTable t = correlation_table(rows, job.options.metrics, fit, overall, a.options);
@@ -68,6 +57,7 @@ int run_eval(const EvalArgs& a, const Context& ctx) {
     for (const RowRecord& r : records) out += r.csv;
     emit(a.csv, out);
   }
+  if (!a.report.empty()) write_file_atomic(a.report, rows_report(job, records, &t));
   if (!job.journal.empty()) std::remove(job.journal.c_str());
   if (evaluated == 0) throw Error(ErrorCode::bad_input, a.manifest + ": no row could be evaluated (each is reported above)");
   if (a.json) {
@@ -125,6 +115,7 @@ Runner add_eval(CLI::App& app, Context& ctx) {
   e->add_option("--overall", a->overall, "pooled over all rows, or per-model-average")
       ->check(CLI::IsMember({"pooled", "per-model-average"}))->capture_default_str();
   e->add_option("--csv", a->csv, "write the per-row values as CSV (- for standard output)");
+  e->add_option("--report", a->report, "write a self-contained HTML page: the rows, sortable, and each metric against the MOS");
   e->add_flag("--json", a->json, "print the rows and the table as JSON");
   e->add_flag("--resume", a->resume, "skip the rows that an interrupted run wrote to the --csv file's .partial journal");
   e->add_option("--samples-per-face", a->sampling.samples_per_face, "Hausdorff/RMS: points per triangle, 0 to 1000")

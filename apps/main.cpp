@@ -138,6 +138,7 @@ int main(int argc, char** argv) {
   add(add_batch);
   add(add_eval);
   add(add_render);
+  add(add_report);
   add(add_demo);
 
   int code = kOk;

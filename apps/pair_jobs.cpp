@@ -10,6 +10,7 @@
 
 #include "tpdm/error.hpp"
 #include "tpdm/records.hpp"
+#include "tpdm/report.hpp"
 
 namespace tpdm::app {
 
@@ -108,6 +109,41 @@ std::vector<RowRecord> run_rows(const RowsJob& job, const Context& ctx) {
   };
   run_pairs(job.rows, job.options, run);
   return records;
+}
+
+std::vector<EvaluatedRow> evaluated_rows(const Manifest& manifest, const std::vector<RowRecord>& records,
+                                         const std::vector<MetricKind>& metrics) {
+  std::vector<EvaluatedRow> rows(records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    rows[i].row = manifest.rows[i];
+    const json j = json::parse(records[i].json);
+    if (!records[i].ok) {
+      rows[i].result.error = j.value("error", std::string("failed"));
+      continue;
+    }
+    for (MetricKind m : metrics) rows[i].value[m] = j[evaluated_column(m)].get<double>();
+  }
+  return rows;
+}
+
+std::string rows_report(const RowsJob& job, const std::vector<RowRecord>& records, const CorrelationTable* table) {
+  TableReport r;
+  r.title = job.table;
+  r.columns = pair_columns(job.extra_columns, job.options.metrics);
+  for (const RowRecord& rec : records) r.rows.push_back(rec.json);
+  const auto has = [&](const char* c) {
+    return std::find(job.extra_columns.begin(), job.extra_columns.end(), c) != job.extra_columns.end();
+  };
+  if (has("model")) r.model_column = "model";
+  if (table && has("mos")) {
+    r.mos_column = "mos";
+    for (std::size_t mi = 0; mi < table->metrics.size(); ++mi) {
+      const MetricKind m = table->metrics[mi];
+      r.scatters.push_back({evaluated_column(m), evaluated_label(m), table->fits[mi], table->overall[mi].plcc,
+                            table->overall[mi].srocc});
+    }
+  }
+  return table_report_html(r);
 }
 
 }  // namespace tpdm::app

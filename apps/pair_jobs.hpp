@@ -6,6 +6,7 @@
 #pragma once
 
 #include "cli.hpp"
+#include "tpdm/evaluation.hpp"
 
 namespace tpdm::app {
 
@@ -27,5 +28,14 @@ struct RowsJob {
 
 // Every row's record, in the rows' order.
 std::vector<RowRecord> run_rows(const RowsJob& job, const Context& ctx);
+
+// The values tpdm eval correlates, read back from the records (so the same
+// numbers as the outputs); a failed row keeps its error.
+std::vector<EvaluatedRow> evaluated_rows(const Manifest& manifest, const std::vector<RowRecord>& records,
+                                         const std::vector<MetricKind>& metrics);
+
+// The page of --report (report.hpp's table_report_html): the rows, and with a
+// correlation table (a MOS column) each metric's scatter with its curve.
+std::string rows_report(const RowsJob& job, const std::vector<RowRecord>& records, const CorrelationTable* table);
 
 }  // namespace tpdm::app

@@ -40,10 +40,11 @@ Manifest manifest_from(const PairTable& t, const std::string& path) {
     return static_cast<std::size_t>(std::find(t.extra_columns.begin(), t.extra_columns.end(), name) - t.extra_columns.begin());
   };
   const std::size_t model = at("model"), mos = at("mos");
+  if (mos == t.extra_columns.size()) throw Error(ErrorCode::bad_input, path + ": no column 'mos'");
   for (const PairRow& p : t.rows) {
     ManifestRow r;
     r.pair = p;
-    r.model = p.extra[model];
+    if (model < p.extra.size()) r.model = p.extra[model];
     const std::string& text = p.extra[mos];
     try {
       std::size_t used = 0;
@@ -66,6 +67,24 @@ std::map<MetricKind, double> evaluated_values(const PairResult& r, const std::ve
     if (wants(metrics, MetricKind::rms)) v[MetricKind::rms] = r.distances->mrms / r.distances->diagonal;
   }
   return v;
+}
+
+const char* evaluated_column(MetricKind m) {
+  switch (m) {
+    case MetricKind::tpdm: return "tpdm";
+    case MetricKind::hausdorff: return "hausdorff_relative";
+    case MetricKind::rms: return "mrms_relative";
+  }
+  return "";
+}
+
+const char* evaluated_label(MetricKind m) {
+  switch (m) {
+    case MetricKind::tpdm: return "TPDM";
+    case MetricKind::hausdorff: return "Hausdorff / diagonal";
+    case MetricKind::rms: return "MRMS / diagonal";
+  }
+  return "";
 }
 
 std::vector<EvaluatedRow> evaluate_manifest(const Manifest& manifest, const PairOptions& options, const PairRun& run) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "simplification.hpp"
 #include "tpdm/distortion.hpp"
 #include "tpdm/error.hpp"
 
@@ -15,6 +16,12 @@ constexpr Index kUnused = static_cast<Index>(-1);
 
 Mesh simplify(const Mesh& mesh, double ratio) {
   if (!(ratio > 0 && ratio <= 1)) throw Error(ErrorCode::usage, "invalid option: simplification ratio must be in (0, 1]");
+  return detail::simplify_to(mesh, static_cast<std::size_t>(std::llround(ratio * static_cast<double>(mesh.triangles.size()))));
+}
+
+namespace detail {
+
+Mesh simplify_to(const Mesh& mesh, std::size_t triangles, std::vector<Index>* kept_vertices) {
   // Positions relative to the box centre, over its size, so that float keeps
   // their precision at any scale.
   const BoundingBox box = bounding_box(mesh);
@@ -27,7 +34,7 @@ Mesh simplify(const Mesh& mesh, double ratio) {
   std::vector<unsigned> indices(3 * mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) indices[3 * f + k] = mesh.triangles[f][k];
-  const std::size_t target = 3 * static_cast<std::size_t>(std::llround(ratio * static_cast<double>(mesh.triangles.size())));
+  const std::size_t target = 3 * triangles;
   std::vector<unsigned> kept(indices.size());
   // target_error 1 (the whole extent): stop on the triangle count, not on the error.
   const std::size_t n = meshopt_simplify(kept.data(), indices.data(), indices.size(), positions.data(),
@@ -36,10 +43,12 @@ Mesh simplify(const Mesh& mesh, double ratio) {
   std::vector<Index> remap(mesh.points.size(), kUnused);
   for (std::size_t i = 0; i < n; ++i) remap[kept[i]] = 0;
   Mesh out;
+  if (kept_vertices) kept_vertices->clear();
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
     if (remap[v] == 0) {
       remap[v] = static_cast<Index>(out.points.size());
       out.points.push_back(mesh.points[v]);
+      if (kept_vertices) kept_vertices->push_back(static_cast<Index>(v));
     }
   for (std::size_t i = 0; i + 2 < n; i += 3) {
     const Triangle t{remap[kept[i]], remap[kept[i + 1]], remap[kept[i + 2]]};
@@ -48,5 +57,7 @@ Mesh simplify(const Mesh& mesh, double ratio) {
   if (out.triangles.empty()) throw Error(ErrorCode::bad_input, "simplification left no triangle");
   return out;
 }
+
+}  // namespace detail
 
 }  // namespace tpdm

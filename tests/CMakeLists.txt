@@ -29,6 +29,8 @@ add_executable(tpdm_tests
   test_reading.cpp
   test_render.cpp
   test_render_command.cpp
+  test_report.cpp
+  test_report_command.cpp
   test_roughness.cpp
   test_statistics.cpp
   test_surface_distance.cpp

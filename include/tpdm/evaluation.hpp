@@ -30,7 +30,7 @@ struct Manifest {
 
 // Throws tpdm::Error (bad_input) with the manifest's file and line.
 Manifest read_manifest(const std::string& path);
-Manifest manifest_from(const PairTable& table, const std::string& name);  // the columns model and mos read
+Manifest manifest_from(const PairTable& table, const std::string& name);  // mos read (and model, "" if absent)
 
 struct EvaluatedRow {
   ManifestRow row;
@@ -45,6 +45,11 @@ std::vector<EvaluatedRow> evaluate_manifest(const Manifest& manifest, const Pair
 // The value eval correlates for a metric of a finished pair: TPDM, or the
 // Hausdorff distance and the MRMS relative to the reference's diagonal.
 std::map<MetricKind, double> evaluated_values(const PairResult& result, const std::vector<MetricKind>& metrics);
+
+// That value's column in the rows of tpdm batch and tpdm eval ("tpdm",
+// "hausdorff_relative", "mrms_relative"), and its label in words.
+const char* evaluated_column(MetricKind m);
+const char* evaluated_label(MetricKind m);
 
 enum class FitMode { fitted, paper, none };
 enum class Overall { pooled, per_model_average };
