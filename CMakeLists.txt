@@ -65,6 +65,11 @@ add_library(tpdm
   src/compare.cpp
   src/colormap.cpp
   src/distance_map.cpp
+  src/fmpd.cpp
+  src/fmpd_roughness.cpp
+  src/msdm2.cpp
+  src/msdm2_curvature.cpp
+  src/msdm2_statistics.cpp
   src/render.cpp
   src/report.cpp
   src/distortion.cpp

@@ -110,6 +110,8 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
   }
   if (wants(o.metrics, MetricKind::hausdorff) || wants(o.metrics, MetricKind::rms))
     r.distances = surface_distance(reference, distorted, o.sampling);
+  if (wants(o.metrics, MetricKind::msdm2)) r.msdm2 = msdm2(reference, distorted, o.msdm2);
+  if (wants(o.metrics, MetricKind::fmpd)) r.fmpd = fmpd(reference, distorted, o.fmpd);
   r.seconds = since(start);
   return r;
 }
@@ -180,6 +182,10 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
         a->clear();
         a->shrink_to_fit();
       }
+    }
+    if (!run.keep_per_vertex) {
+      if (r.msdm2) r.msdm2->local = {}, r.msdm2->local_reverse = {};
+      if (r.fmpd) r.fmpd->local_reference = {}, r.fmpd->local_distorted = {};
     }
   }
   return out;

@@ -62,6 +62,8 @@ std::map<MetricKind, double> evaluated_values(const PairResult& r, const std::ve
   std::map<MetricKind, double> v;
   if (!r.error.empty()) return v;
   if (wants(metrics, MetricKind::tpdm) && r.tpdm) v[MetricKind::tpdm] = r.tpdm->tpdm;
+  if (wants(metrics, MetricKind::msdm2) && r.msdm2) v[MetricKind::msdm2] = r.msdm2->msdm2;
+  if (wants(metrics, MetricKind::fmpd) && r.fmpd) v[MetricKind::fmpd] = r.fmpd->fmpd;
   if (r.distances) {
     if (wants(metrics, MetricKind::hausdorff)) v[MetricKind::hausdorff] = r.distances->hausdorff / r.distances->diagonal;
     if (wants(metrics, MetricKind::rms)) v[MetricKind::rms] = r.distances->mrms / r.distances->diagonal;
@@ -74,6 +76,8 @@ const char* evaluated_column(MetricKind m) {
     case MetricKind::tpdm: return "tpdm";
     case MetricKind::hausdorff: return "hausdorff_relative";
     case MetricKind::rms: return "mrms_relative";
+    case MetricKind::msdm2: return "msdm2";
+    case MetricKind::fmpd: return "fmpd";
   }
   return "";
 }
@@ -83,6 +87,8 @@ const char* evaluated_label(MetricKind m) {
     case MetricKind::tpdm: return "TPDM";
     case MetricKind::hausdorff: return "Hausdorff / diagonal";
     case MetricKind::rms: return "MRMS / diagonal";
+    case MetricKind::msdm2: return "MSDM2";
+    case MetricKind::fmpd: return "FMPD";
   }
   return "";
 }

@@ -8,7 +8,8 @@
 namespace tpdm {
 
 namespace {
-constexpr MetricKind kAll[] = {MetricKind::tpdm, MetricKind::hausdorff, MetricKind::rms};
+constexpr MetricKind kAll[] = {MetricKind::tpdm, MetricKind::msdm2, MetricKind::fmpd, MetricKind::hausdorff,
+                               MetricKind::rms};
 }
 
 const char* metric_name(MetricKind m) {
@@ -16,6 +17,8 @@ const char* metric_name(MetricKind m) {
     case MetricKind::tpdm: return "tpdm";
     case MetricKind::hausdorff: return "hausdorff";
     case MetricKind::rms: return "rms";
+    case MetricKind::msdm2: return "msdm2";
+    case MetricKind::fmpd: return "fmpd";
   }
   return "?";
 }

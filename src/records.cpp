@@ -44,7 +44,14 @@ json options_json(const PairOptions& p) {
           {"local_percentile", o.local_percentile},
           {"weld", o.weld},
           {"samples_per_face", p.sampling.samples_per_face},
-          {"seed", p.sampling.seed}};
+          {"seed", p.sampling.seed},
+          {"msdm2", {{"scales", p.msdm2.scales}, {"radius_first", p.msdm2.radius_first},
+                     {"radius_step", p.msdm2.radius_step}, {"neighbourhood_factor", p.msdm2.neighbourhood_factor},
+                     {"structure_weight", p.msdm2.structure_weight}, {"pooling_exponent", p.msdm2.pooling_exponent},
+                     {"barycentric", p.msdm2.barycentric}}},
+          {"fmpd", {{"cot_min", p.fmpd.cot_min}, {"cot_max", p.fmpd.cot_max}, {"exponent", p.fmpd.exponent},
+                    {"slope", p.fmpd.slope}, {"floor", p.fmpd.floor}, {"ceiling", p.fmpd.ceiling},
+                    {"ceiling_factor", p.fmpd.ceiling_factor}, {"scale", p.fmpd.scale}}}};
 }
 
 json stages_json(const StageSeconds& s) {
@@ -91,6 +98,17 @@ json row_values(const PairResult& r, const std::vector<MetricKind>& metrics) {
     v["score"] = have ? json(r.tpdm->score) : json(nullptr);
     v["ltpdm_p95"] = have ? json(r.tpdm->ltpdm_p95) : json(nullptr);
     v["ltpdm_max"] = have ? json(r.tpdm->ltpdm_max) : json(nullptr);
+  }
+  if (wants(metrics, MetricKind::msdm2)) {
+    const bool have = ok && r.msdm2;
+    v["msdm2"] = have ? json(r.msdm2->msdm2) : json(nullptr);
+    v["msdm2_reverse"] = have ? json(r.msdm2->reverse) : json(nullptr);
+    v["msdm2_symmetric"] = have ? json(r.msdm2->symmetric) : json(nullptr);
+  }
+  if (wants(metrics, MetricKind::fmpd)) {
+    const bool have = ok && r.fmpd;
+    v["fmpd"] = have ? json(r.fmpd->fmpd) : json(nullptr);
+    v["fmpd_unclamped"] = have ? json(r.fmpd->unclamped) : json(nullptr);
   }
   const bool have = ok && r.distances;
   if (wants(metrics, MetricKind::hausdorff)) {
@@ -149,6 +167,16 @@ std::string compare_json(const PairResult& r, const PairOptions& o, int threads,
     j["stages"] = stages_json(c.seconds);
   }
   if (r.distances) j["distances"] = distance_json(*r.distances);
+  if (r.msdm2)
+    j["msdm2"] = {{"msdm2", r.msdm2->msdm2}, {"distorted_to_reference", r.msdm2->msdm2},
+                  {"reference_to_distorted", r.msdm2->reverse}, {"symmetric", r.msdm2->symmetric}};
+  if (r.fmpd)
+    j["fmpd"] = {{"fmpd", r.fmpd->fmpd},
+                 {"unclamped", r.fmpd->unclamped},
+                 {"global_roughness", {{"reference", r.fmpd->global_reference}, {"distorted", r.fmpd->global_distorted}}},
+                 {"mean_roughness", {{"reference", r.fmpd->mean_reference}, {"distorted", r.fmpd->mean_distorted}}},
+                 {"turning_point", r.fmpd->turning_point},
+                 {"roughness_ceiling", r.fmpd->greatest}};
   j["seconds"] = r.seconds;
   j["threads"] = threads;
   j["options"] = options_json(o);

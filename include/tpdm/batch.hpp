@@ -13,8 +13,10 @@
 
 #include "tpdm/compare.hpp"
 #include "tpdm/error.hpp"
+#include "tpdm/fmpd.hpp"
 #include "tpdm/io.hpp"
 #include "tpdm/metrics.hpp"
+#include "tpdm/msdm2.hpp"
 #include "tpdm/statistics.hpp"
 #include "tpdm/surface_distance.hpp"
 
@@ -51,6 +53,8 @@ struct PairOptions {
   std::vector<MetricKind> metrics{MetricKind::tpdm};
   CompareOptions compare;    // TPDM's options
   SamplingOptions sampling;  // Hausdorff and RMS
+  Msdm2Options msdm2;
+  FmpdOptions fmpd;
   ReadOptions read;
 };
 
@@ -59,6 +63,8 @@ struct PairResult {
   MeshInfo reference, distorted;
   std::optional<CompareResult> tpdm;         // with MetricKind::tpdm
   std::optional<SurfaceDistance> distances;  // with MetricKind::hausdorff or rms
+  std::optional<Msdm2Result> msdm2;          // with MetricKind::msdm2
+  std::optional<FmpdResult> fmpd;            // with MetricKind::fmpd
   std::optional<Summary> ltpdm_summary;      // the spread of LTPDM over the reference's vertices
   std::optional<Summary> distance_summary;   // of the matched distances (with CompareOptions::details)
   std::vector<std::string> warnings;         // of reading and comparing, each once

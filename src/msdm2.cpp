@@ -1,0 +1,112 @@
+// MSDM2 over its scales, pooled (Lavoue 2011, eq. 8 to 10; MEPP2's
+// process_msdm2_multires), in one direction and in both.
+#include "tpdm/msdm2.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "msdm2_stages.hpp"
+#include "ordered_sum.hpp"
+#include "tpdm/error.hpp"
+
+namespace tpdm {
+
+void validate(const Msdm2Options& o) {
+  auto check = [](bool ok, const char* what) {
+    if (!ok) throw Error(ErrorCode::usage, std::string("invalid option: ") + what);
+  };
+  check(o.scales >= 1 && o.scales <= 100, "MSDM2 scales must be 1 to 100");
+  check(std::isfinite(o.radius_first) && o.radius_first > 0 && o.radius_first <= 1, "MSDM2 first radius must be in (0, 1]");
+  check(std::isfinite(o.radius_step) && o.radius_step >= 0 && o.radius_step <= 1, "MSDM2 radius step must be in [0, 1]");
+  check(std::isfinite(o.neighbourhood_factor) && o.neighbourhood_factor > 0 && o.neighbourhood_factor <= 100,
+        "MSDM2 neighbourhood factor must be in (0, 100]");
+  check(std::isfinite(o.structure_weight) && o.structure_weight >= 0, "MSDM2 structure weight must be >= 0");
+  check(std::isfinite(o.pooling_exponent) && o.pooling_exponent >= 1, "MSDM2 pooling exponent must be >= 1");
+}
+
+namespace {
+
+double largest_side(const Mesh& m) {
+  const BoundingBox b = bounding_box(m);
+  return (b.max - b.min).maxCoeff();
+}
+
+// What a mesh needs, computed once: its connectivity, the index of its
+// triangles, and its curvature at each radius asked for.
+struct Prepared {
+  const Mesh& mesh;
+  Adjacency adjacency;
+  SurfaceIndex index;
+  std::vector<std::uint8_t> used;
+  std::map<std::pair<double, double>, std::vector<double>> curvature;  // by (radius, unit)
+  explicit Prepared(const Mesh& m) : mesh(m), adjacency(build_adjacency(m)), index(m), used(referenced_vertices(m)) {}
+  const std::vector<double>& curvature_at(double radius, double unit) {
+    auto it = curvature.find({radius, unit});
+    if (it == curvature.end())
+      it = curvature.emplace(std::make_pair(radius, unit), detail::msdm2_curvature(mesh, adjacency, radius, unit)).first;
+    return it->second;
+  }
+};
+
+Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
+  const std::size_t n = s.mesh.points.size();
+  Msdm2Direction d;
+  d.largest_side = largest_side(s.mesh);
+  if (!(d.largest_side > 0)) throw Error(ErrorCode::bad_input, "MSDM2: the mesh is flat along every axis (no extent)");
+  const detail::Msdm2Match match = detail::msdm2_match(s.mesh, t.mesh, t.index, o.barycentric);
+  d.local.assign(n, 0.0);
+  std::vector<double> matched(n);
+  for (int i = 0; i < o.scales; ++i) {
+    const double ratio = o.radius_first + o.radius_step * i, radius = ratio * d.largest_side;
+    const std::vector<double>& cs = s.curvature_at(radius, d.largest_side);
+    const std::vector<double>& ct = t.curvature_at(radius, d.largest_side);
+    // The target's curvature at each match, interpolated over its triangle.
+#pragma omp parallel for schedule(static)
+    for (std::size_t v = 0; v < n; ++v) {
+      const Triangle& f = t.mesh.triangles[match.face[v]];
+      const auto& w = match.weight[v];
+      matched[v] = w[0] * ct[f[0]] + w[1] * ct[f[1]] + w[2] * ct[f[2]];
+    }
+    detail::msdm2_add_scale(s.mesh, s.adjacency, s.used, cs, match, matched, o.neighbourhood_factor * radius,
+                            o.structure_weight, d.local);
+  }
+  for (double& x : d.local) x /= o.scales;
+  const double p = o.pooling_exponent;
+  const std::size_t count = ordered_sum(n, std::size_t{0}, [&](std::size_t& c, std::size_t v) { c += s.used[v]; });
+  const double sum = ordered_sum(n, 0.0, [&](double& a, std::size_t v) {
+    if (s.used[v]) a += std::pow(d.local[v], p);
+  });
+  d.msdm2 = count ? std::pow(sum / double(count), 1 / p) : 0.0;
+  return d;
+}
+
+void check_meshes(const Mesh& a, const Mesh& b) {
+  for (const Mesh* m : {&a, &b})
+    if (m->triangles.empty()) throw Error(ErrorCode::bad_input, "MSDM2: a mesh has no triangle");
+}
+
+}  // namespace
+
+Msdm2Direction msdm2_direction(const Mesh& sampled, const Mesh& target, const Msdm2Options& o) {
+  validate(o);
+  check_meshes(sampled, target);
+  Prepared s(sampled), t(target);
+  return direction(s, t, o);
+}
+
+Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Options& o) {
+  validate(o);
+  check_meshes(reference, distorted);
+  Prepared r(reference), d(distorted);
+  Msdm2Direction forward = direction(d, r, o), back = direction(r, d, o);
+  Msdm2Result out;
+  out.msdm2 = forward.msdm2;
+  out.reverse = back.msdm2;
+  out.symmetric = (forward.msdm2 + back.msdm2) / 2;
+  out.local = std::move(forward.local);
+  out.local_reverse = std::move(back.local);
+  return out;
+}
+
+}  // namespace tpdm

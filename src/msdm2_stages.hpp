@@ -1,0 +1,37 @@
+// The stages of MSDM2 (msdm2.hpp), one file each: the curvature
+// (msdm2_curvature.cpp), the matching and the local statistics
+// (msdm2_statistics.cpp); msdm2.cpp runs them over the scales.
+#pragma once
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "tpdm/adjacency.hpp"
+#include "tpdm/matching.hpp"
+#include "tpdm/mesh.hpp"
+
+namespace tpdm::detail {
+
+// Per vertex, the mean of the two largest principal curvatures in absolute
+// value times `unit`: the normal-cycle tensor summed over the edges that
+// MEPP2's walk reaches within `radius`, over pi radius^2.
+std::vector<double> msdm2_curvature(const Mesh& mesh, const Adjacency& adjacency, double radius, double unit);
+
+// Each vertex of `sampled` on `target`: its closest point, the triangle, and
+// the weights of that triangle's three vertices for interpolating a value.
+struct Msdm2Match {
+  std::vector<Vec3> nearest;
+  std::vector<Index> face;
+  std::vector<std::array<double, 3>> weight;
+};
+Msdm2Match msdm2_match(const Mesh& sampled, const Mesh& target, const SurfaceIndex& index, bool barycentric);
+
+// Adds to local[v], for each used vertex v of `sampled`, its score at one
+// scale: (f1 + f2 + w f3) / (2 + w) from the Gaussian-weighted statistics of
+// the curvatures over a ball of `radius` on both meshes.
+void msdm2_add_scale(const Mesh& sampled, const Adjacency& adjacency, std::span<const std::uint8_t> used,
+                     std::span<const double> curvature, const Msdm2Match& match, std::span<const double> matched,
+                     double radius, double structure_weight, std::vector<double>& local);
+
+}  // namespace tpdm::detail
