@@ -18,6 +18,8 @@ struct BatchArgs {
   bool resume = false;
   SamplingOptions sampling;
   CompareOptions options;
+  Msdm2Options msdm2;
+  FmpdOptions fmpd;
 };
 
 int run_batch(const BatchArgs& a, const Context& ctx) {
@@ -39,6 +41,8 @@ int run_batch(const BatchArgs& a, const Context& ctx) {
   job.options.metrics = parse_metrics(a.metrics);
   job.options.compare = a.options;
   job.options.sampling = a.sampling;
+  job.options.msdm2 = a.msdm2;
+  job.options.fmpd = a.fmpd;
   job.options.read = ctx.read_options();
   validate(job.options.compare);
   if (!file.empty()) job.journal = file + ".partial";
@@ -79,10 +83,11 @@ Runner add_batch(CLI::App& app, Context& ctx) {
   b->add_option("--report", a->report,
                  "write a self-contained HTML page of the rows, sortable (with a mos column: each metric against it)");
   b->add_flag("--resume", a->resume, "skip the rows that an interrupted run wrote to OUT.partial");
-  b->add_option("--metrics", a->metrics, "any of tpdm,hausdorff,rms")->capture_default_str();
+  b->add_option("--metrics", a->metrics, "any of tpdm,msdm2,fmpd,hausdorff,rms")->capture_default_str();
   b->add_option("--samples-per-face", a->sampling.samples_per_face, "Hausdorff/RMS: points per triangle, 0 to 1000")
       ->check(int_range(0, 1000))->capture_default_str();
   add_metric_options(b, a->options);
+  add_msdm2_fmpd_options(b, a->msdm2, a->fmpd);
   return [a, &ctx] { return run_batch(*a, ctx); };
 }
 

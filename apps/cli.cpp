@@ -221,6 +221,31 @@ void add_metric_options(CLI::App* cmd, CompareOptions& o) {
   cmd->add_flag("--weld", o.weld, "merge coincident vertices of both meshes first (as Metro's -L); off by default");
 }
 
+void add_msdm2_fmpd_options(CLI::App* cmd, Msdm2Options& m, FmpdOptions& f) {
+  cmd->add_option("--msdm2-scales", m.scales, "MSDM2: number of scales, 1 to 100")->check(int_range(1, 100))->capture_default_str();
+  cmd->add_option("--msdm2-radius", m.radius_first, "MSDM2: curvature radius of the first scale / largest side of the box, (0, 1]")
+      ->check(finite_range(1e-9, 1))->capture_default_str();
+  cmd->add_option("--msdm2-radius-step", m.radius_step, "MSDM2: the radius's step from one scale to the next, [0, 1]")
+      ->check(finite_range(0, 1))->capture_default_str();
+  cmd->add_option("--msdm2-neighbourhood", m.neighbourhood_factor, "MSDM2: statistics radius / curvature radius, (0, 100]")
+      ->check(finite_range(1e-9, 100))->capture_default_str();
+  cmd->add_option("--msdm2-structure-weight", m.structure_weight, "MSDM2: weight of the structure term f3, [0, 100]")
+      ->check(finite_range(0, 100))->capture_default_str();
+  cmd->add_option("--msdm2-pooling", m.pooling_exponent, "MSDM2: exponent of the pooling, [1, 100]")
+      ->check(finite_range(1, 100))->capture_default_str();
+  cmd->add_flag("--msdm2-barycentric", m.barycentric,
+                "MSDM2: interpolate at the closest point by its barycentric coordinates (MEPP2 weights by the unprojected vertex)");
+  cmd->add_option("--fmpd-exponent", f.exponent, "FMPD: a of the power model, (0, 1]")->check(finite_range(1e-9, 1))->capture_default_str();
+  cmd->add_option("--fmpd-slope", f.slope, "FMPD: b, the slope above the turning point, [0, 100]")
+      ->check(finite_range(0, 100))->capture_default_str();
+  cmd->add_option("--fmpd-floor", f.floor, "FMPD: least local roughness, (0, 1]")->check(finite_range(1e-12, 1))->capture_default_str();
+  cmd->add_option("--fmpd-ceiling", f.ceiling, "FMPD: greatest local roughness, at least, (floor, 1e6]")
+      ->check(finite_range(1e-12, 1e6))->capture_default_str();
+  cmd->add_option("--fmpd-ceiling-factor", f.ceiling_factor, "FMPD: ... or this many times the smaller mean roughness, (0, 1e6]")
+      ->check(finite_range(1e-12, 1e6))->capture_default_str();
+  cmd->add_option("--fmpd-scale", f.scale, "FMPD: c of min(1, c |R1 - R2|), (0, 1e6]")->check(finite_range(1e-12, 1e6))->capture_default_str();
+}
+
 void add_picture_options(CLI::App* cmd, PictureArgs& a, bool colormap) {
   cmd->add_option("--view", a.view, "front, back, left, right, top, bottom, iso or all (a grid of the seven)")
       ->check(CLI::IsMember({"front", "back", "left", "right", "top", "bottom", "iso", "all"}))

@@ -86,6 +86,8 @@ CLI::Validator int_range(long long lo, long long hi);
 // The metric's constants as options (--radius-ratio ... --no-component-fix).
 void add_curvature_options(CLI::App* cmd, CompareOptions& o);
 void add_metric_options(CLI::App* cmd, CompareOptions& o);
+// MSDM2's and FMPD's constants (--msdm2-*, --fmpd-*), their references' values as defaults.
+void add_msdm2_fmpd_options(CLI::App* cmd, Msdm2Options& msdm2, FmpdOptions& fmpd);
 
 // Pictures (tpdm render, compare --png): view, size, colour map, title, supersampling.
 struct PictureArgs {

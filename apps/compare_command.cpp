@@ -37,6 +37,8 @@ struct CompareArgs {
   std::size_t display_triangles = PairReportOptions{}.display_triangles;
   PictureArgs picture;
   CompareOptions options;
+  Msdm2Options msdm2;
+  FmpdOptions fmpd;
   CLI::Option* samples_option = nullptr;
 };
 
@@ -72,7 +74,17 @@ Frames parse_frames(const std::string& text) {
 // The value the map colours, per reference vertex.
 const std::vector<double>& map_values(const PairResult& r, const std::string& metric, const std::vector<double>& distances) {
   if (metric == "hausdorff") return r.tpdm ? r.tpdm->distance : distances;
+  if (metric == "msdm2") return r.msdm2->local_reverse;
+  if (metric == "fmpd") return r.fmpd->local_reference;
   return r.tpdm->ltpdm;
+}
+
+// What the map shows, in words (long: under a picture's colour bar).
+std::string value_name(const std::string& metric, bool long_name) {
+  if (metric == "hausdorff") return long_name ? "distance to the distorted surface" : "distance";
+  if (metric == "msdm2") return long_name ? "local MSDM2 (reference onto distorted)" : "MSDM2";
+  if (metric == "fmpd") return long_name ? "local roughness of the reference (FMPD)" : "roughness";
+  return "LTPDM";
 }
 
 // One row per reference vertex: what the metric computed there.
@@ -131,6 +143,12 @@ void print_summary(const PairResult& r, const CompareArgs& a, const std::map<std
     if (c.misprojected) std::printf("repaired %zu vertices that project onto another component\n", c.misprojected);
     if (o.weld) std::printf("welded  %zu + %zu coincident vertices\n", c.welded_reference, c.welded_distorted);
   }
+  if (r.msdm2)
+    std::printf("MSDM2   %.6g   (distorted onto reference, as MEPP2; reverse %.6g, mean %.6g)\n", r.msdm2->msdm2,
+                r.msdm2->reverse, r.msdm2->symmetric);
+  if (r.fmpd)
+    std::printf("FMPD    %.6g   (unclamped %.6g; global roughness %.6g / %.6g)\n", r.fmpd->fmpd, r.fmpd->unclamped,
+                r.fmpd->global_reference, r.fmpd->global_distorted);
   if (r.distances) print_distances(*r.distances);
   for (const auto& [what, path] : written) std::printf("%-7s %s\n", what.c_str(), path.c_str());
   std::printf("time    %.3f s\n", r.seconds);
@@ -171,20 +189,22 @@ class CompareCommand {
     c->add_option("--map", a_.map, "write the map on the reference as PLY (quality + colours); %d numbers it per row");
     c->add_option("--map-range", a_.map_range, "values of the ends of the colour ramp (default 0 to the maximum)")
         ->expected(2);
-    c->add_option("--map-metric", a_.map_metric, "what the map colours: tpdm (LTPDM) or hausdorff (distance to the distorted surface)")
-        ->check(CLI::IsMember({"tpdm", "hausdorff"}))
+    c->add_option("--map-metric", a_.map_metric, "what the map colours: tpdm (LTPDM), hausdorff (distance to the distorted surface), "
+                  "msdm2 (local MSDM2 of the reference's vertices) or fmpd (the reference's local roughness)")
+        ->check(CLI::IsMember({"tpdm", "hausdorff", "msdm2", "fmpd"}))
         ->each([this](const std::string&) { a_.map_metric_given = true; });
     c->add_option("--png", a_.png, "write a picture: reference, distorted and map side by side (--view all: the map from seven sides); %d numbers it per row");
     add_picture_options(c, a_.picture);
     c->add_option("--per-vertex", a_.per_vertex,
                   "write one CSV row per reference vertex: LTPDM, LTD, RW_gamma, RW_kappa, distance; - for standard output");
-    c->add_option("--metrics", a_.metrics, "any of tpdm,hausdorff,rms")->capture_default_str();
+    c->add_option("--metrics", a_.metrics, "any of tpdm,msdm2,fmpd,hausdorff,rms")->capture_default_str();
     a_.samples_option = c->add_option("--samples-per-face", a_.sampling.samples_per_face,
                                       "Hausdorff/RMS: points per triangle besides the vertices, 0 to 1000")
                             ->check(int_range(0, 1000))
                             ->capture_default_str();
     c->add_option("--frames", a_.frames, "FIRST:LAST[:STEP]: REF and DIST are patterns (%d, %04d); one row per frame");
     add_metric_options(c, a_.options);
+    add_msdm2_fmpd_options(c, a_.msdm2, a_.fmpd);
   }
 
   int run();
@@ -233,6 +253,9 @@ void CompareCommand::check_combinations() {
     a_.map_metric = "hausdorff";
     warn(ctx_, "--map colours the distance to the distorted surface (tpdm is not among --metrics)");
   }
+  for (const char* m : {"msdm2", "fmpd"})
+    if (pictures && a_.map_metric == m && !wants(metrics_, parse_metrics(m)[0]))
+      usage_error(std::string("--map-metric ") + m + " needs " + m + " in --metrics");
   if (a_.map_metric_given && !pictures) warn(ctx_, "--map-metric is ignored without --map, --png or --report");
   if (a_.png.empty() && (a_.picture.title_given || !a_.picture.size.empty() || a_.picture.view != "iso"))
     warn(ctx_, "--view, --size and --title are ignored without --png");
@@ -246,6 +269,8 @@ void CompareCommand::check_combinations() {
   po_.compare.details = tpdm && (!a_.per_vertex.empty() || (pictures && a_.map_metric == "hausdorff"));
   if (!a_.png.empty()) validate(render_options(a_.picture, 1536, 720));
   po_.sampling = a_.sampling;
+  po_.msdm2 = a_.msdm2;
+  po_.fmpd = a_.fmpd;
   po_.read = ctx_.read_options();
 }
 
@@ -272,7 +297,7 @@ void CompareCommand::write_row_outputs(const PairResult& r, const Mesh& ref, con
     const bool grid = a_.picture.view == "all";
     RenderOptions o = render_options(a_.picture, grid ? 1536 : 1536, grid ? 900 : 720);
     o.lo = lo, o.hi = hi;
-    o.value_name = a_.map_metric == "hausdorff" ? "distance to the distorted surface" : "LTPDM";
+    o.value_name = value_name(a_.map_metric, true);
     if (!a_.picture.title_given) {
       char numbers[160] = "";
       if (r.tpdm) std::snprintf(numbers, sizeof numbers, ": TPDM %.4g, score %.3f", r.tpdm->tpdm, r.tpdm->score);
@@ -295,7 +320,7 @@ void CompareCommand::write_row_outputs(const PairResult& r, const Mesh& ref, con
     o.colormap = colormap_of(a_.picture);
     if (!a_.map_range.empty()) o.lo = lo, o.hi = hi;
     if (a_.picture.title_given) o.title = a_.picture.title;
-    o.value_name = a_.map_metric == "hausdorff" ? "distance" : "LTPDM";
+    o.value_name = value_name(a_.map_metric, false);
     write_file_atomic(path, pair_report_html(ref, dist, *values, compare_json(r, po_, thread_count(), -1, written_json(written)), o));
   }
 }
@@ -426,8 +451,11 @@ int CompareCommand::run_many() {
   // The table.
   const bool tpdm = wants(metrics_, MetricKind::tpdm);
   const bool hd = wants(metrics_, MetricKind::hausdorff), rms = wants(metrics_, MetricKind::rms);
+  const bool msdm2 = wants(metrics_, MetricKind::msdm2), fmpd = wants(metrics_, MetricKind::fmpd);
   std::printf("%6s  %-40s", a_.frames.empty() ? "row" : "frame", "distorted");
   if (tpdm) std::printf(" %10s %8s %10s", "tpdm", "score", "ltpdm_p95");
+  if (msdm2) std::printf(" %10s", "msdm2");
+  if (fmpd) std::printf(" %10s", "fmpd");
   if (hd) std::printf(" %12s", "hausdorff/d");
   if (rms) std::printf(" %12s", "mrms/d");
   std::printf("\n");
@@ -441,6 +469,8 @@ int CompareCommand::run_many() {
       continue;
     }
     if (tpdm) std::printf(" %10.5g %8.4f %10.5g", r.tpdm->tpdm, r.tpdm->score, r.tpdm->ltpdm_p95);
+    if (msdm2) std::printf(" %10.5g", r.msdm2->msdm2);
+    if (fmpd) std::printf(" %10.5g", r.fmpd->fmpd);
     if (hd) std::printf(" %12.5g", r.distances->hausdorff / r.distances->diagonal);
     if (rms) std::printf(" %12.5g", r.distances->mrms / r.distances->diagonal);
     std::printf("\n");

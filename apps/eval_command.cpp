@@ -22,6 +22,8 @@ struct EvalArgs {
   std::string csv, report;
   bool json = false, resume = false;
   CompareOptions options;
+  Msdm2Options msdm2;
+  FmpdOptions fmpd;
   SamplingOptions sampling;
 };
 
@@ -41,6 +43,8 @@ int run_eval(const EvalArgs& a, const Context& ctx) {
   job.options.metrics = parse_metrics(a.metrics);
   job.options.compare = a.options;
   job.options.sampling = a.sampling;
+  job.options.msdm2 = a.msdm2;
+  job.options.fmpd = a.fmpd;
   job.options.read = ctx.read_options();
   validate(job.options.compare);
   if (!a.csv.empty() && a.csv != "-") job.journal = a.csv + ".partial";
@@ -109,7 +113,7 @@ Runner add_eval(CLI::App& app, Context& ctx) {
   auto a = std::make_shared<EvalArgs>();
   CLI::App* e = app.add_subcommand("eval", "correlation of metrics with subjective scores over a manifest (Tables 2 to 5)");
   e->add_option("MANIFEST", a->manifest, "CSV with columns model,reference,distorted,mos (paths relative to it)")->required();
-  e->add_option("--metrics", a->metrics, "any of tpdm,hausdorff,rms")->capture_default_str();
+  e->add_option("--metrics", a->metrics, "any of tpdm,msdm2,fmpd,hausdorff,rms")->capture_default_str();
   e->add_option("--fit", a->fit, "fitted (per database), paper (a = -1.14, b = 11.47 for TPDM) or none")
       ->check(CLI::IsMember({"fitted", "paper", "none"}))->capture_default_str();
   e->add_option("--overall", a->overall, "pooled over all rows, or per-model-average")
@@ -121,6 +125,7 @@ Runner add_eval(CLI::App& app, Context& ctx) {
   e->add_option("--samples-per-face", a->sampling.samples_per_face, "Hausdorff/RMS: points per triangle, 0 to 1000")
       ->check(int_range(0, 1000))->capture_default_str();
   add_metric_options(e, a->options);
+  add_msdm2_fmpd_options(e, a->msdm2, a->fmpd);
   return [a, &ctx] { return run_eval(*a, ctx); };
 }
 

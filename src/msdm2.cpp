@@ -56,21 +56,25 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
   if (!(d.largest_side > 0)) throw Error(ErrorCode::bad_input, "MSDM2: the mesh is flat along every axis (no extent)");
   const detail::Msdm2Match match = detail::msdm2_match(s.mesh, t.mesh, t.index, o.barycentric);
   d.local.assign(n, 0.0);
-  std::vector<double> matched(n);
+  std::vector<std::vector<double>> matched(o.scales, std::vector<double>(n));
+  std::vector<std::span<const double>> cs, ms;
+  std::vector<double> radii;
   for (int i = 0; i < o.scales; ++i) {
-    const double ratio = o.radius_first + o.radius_step * i, radius = ratio * d.largest_side;
-    const std::vector<double>& cs = s.curvature_at(radius, d.largest_side);
+    const double radius = (o.radius_first + o.radius_step * i) * d.largest_side;
     const std::vector<double>& ct = t.curvature_at(radius, d.largest_side);
+    cs.emplace_back(s.curvature_at(radius, d.largest_side));
     // The target's curvature at each match, interpolated over its triangle.
+    std::vector<double>& mi = matched[i];
 #pragma omp parallel for schedule(static)
     for (std::size_t v = 0; v < n; ++v) {
       const Triangle& f = t.mesh.triangles[match.face[v]];
       const auto& w = match.weight[v];
-      matched[v] = w[0] * ct[f[0]] + w[1] * ct[f[1]] + w[2] * ct[f[2]];
+      mi[v] = w[0] * ct[f[0]] + w[1] * ct[f[1]] + w[2] * ct[f[2]];
     }
-    detail::msdm2_add_scale(s.mesh, s.adjacency, s.used, cs, match, matched, o.neighbourhood_factor * radius,
-                            o.structure_weight, d.local);
+    ms.emplace_back(mi);
+    radii.push_back(o.neighbourhood_factor * radius);
   }
+  detail::msdm2_add_scales(s.mesh, s.adjacency, s.used, cs, match, ms, radii, o.structure_weight, d.local);
   for (double& x : d.local) x /= o.scales;
   const double p = o.pooling_exponent;
   const std::size_t count = ordered_sum(n, std::size_t{0}, [&](std::size_t& c, std::size_t v) { c += s.used[v]; });

@@ -27,11 +27,14 @@ struct Msdm2Match {
 };
 Msdm2Match msdm2_match(const Mesh& sampled, const Mesh& target, const SurfaceIndex& index, bool barycentric);
 
-// Adds to local[v], for each used vertex v of `sampled`, its score at one
-// scale: (f1 + f2 + w f3) / (2 + w) from the Gaussian-weighted statistics of
-// the curvatures over a ball of `radius` on both meshes.
-void msdm2_add_scale(const Mesh& sampled, const Adjacency& adjacency, std::span<const std::uint8_t> used,
-                     std::span<const double> curvature, const Msdm2Match& match, std::span<const double> matched,
-                     double radius, double structure_weight, std::vector<double>& local);
+// Adds to local[v], for each used vertex v of `sampled`, its score at each
+// scale i: (f1 + f2 + w f3) / (2 + w) from the Gaussian-weighted statistics
+// of curvature[i] and matched[i] over a ball of radii[i] (increasing). The
+// balls of all scales come from one walk (each one's samples are those of
+// MEPP2's walk at its radius).
+void msdm2_add_scales(const Mesh& sampled, const Adjacency& adjacency, std::span<const std::uint8_t> used,
+                      const std::vector<std::span<const double>>& curvature, const Msdm2Match& match,
+                      const std::vector<std::span<const double>>& matched, std::span<const double> radii,
+                      double structure_weight, std::vector<double>& local);
 
 }  // namespace tpdm::detail

@@ -4,6 +4,7 @@
 // and compute_statistics; docs/metrics.md, MSDM2).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "msdm2_stages.hpp"
 
@@ -33,16 +34,15 @@ double heron(double a, double b, double c) {
   return q > 0 ? std::sqrt(q) : 0.0;
 }
 
-struct Sample {
-  double c1, c2;  // curvature on the sampled mesh, and on the target at the matched point
-  Vec3 p1, p2;    // where: on the sampled mesh, and its match on the target
-};
-
 }  // namespace
 
 Msdm2Match msdm2_match(const Mesh& s, const Mesh& t, const SurfaceIndex& index, bool barycentric) {
   const std::size_t n = s.points.size();
-  const SurfacePoints sp = project_points(index, s.points);
+  // With as many vertices, a tie goes to the triangles of the same vertex
+  // (an identical copy, coincident vertices included, then gives 0).
+  const bool same = s.points.size() == t.points.size();
+  const std::vector<double> unbounded(n, std::numeric_limits<double>::infinity());
+  const SurfacePoints sp = project_points(index, s.points, {}, unbounded, same);
   Msdm2Match m;
   m.nearest.resize(n);
   m.face.resize(n);
@@ -54,6 +54,15 @@ Msdm2Match msdm2_match(const Mesh& s, const Mesh& t, const SurfaceIndex& index, 
     const Vec3 &x1 = t.points[f[0]], &x2 = t.points[f[1]], &x3 = t.points[f[2]];
     m.face[v] = q.face;
     m.nearest[v] = q.bary[0] * x1 + q.bary[1] * x2 + q.bary[2] * x3;
+    int at = -1;  // the same vertex, unmoved: its own values, exactly
+    for (int k = 0; k < 3; ++k)
+      if (same && f[k] == v && t.points[f[k]] == s.points[v]) at = k;
+    if (at >= 0) {
+      m.nearest[v] = t.points[f[at]];
+      m.weight[v] = {0.0, 0.0, 0.0};
+      m.weight[v][at] = 1.0;
+      continue;
+    }
     if (barycentric) {
       m.weight[v] = q.bary;
       continue;
@@ -69,74 +78,137 @@ Msdm2Match msdm2_match(const Mesh& s, const Mesh& t, const SurfaceIndex& index, 
   return m;
 }
 
-void msdm2_add_scale(const Mesh& mesh, const Adjacency& adj, std::span<const std::uint8_t> used,
-                     std::span<const double> curv, const Msdm2Match& match, std::span<const double> matched,
-                     double radius, double structure_weight, std::vector<double>& local) {
+namespace {
+
+// The samples of one vertex's balls, from one walk: MEPP2's walk at radius R
+// takes the centre, each vertex it reaches (through edges that lead away from
+// the centre and end inside the ball) once, and the point where each such edge
+// leaves the ball. The balls are nested, so the walk at each larger radius
+// goes on from the edges that left the smaller one.
+struct Walk {
+  struct Reached {
+    Index vertex;
+    int scale;        // the first scale whose ball holds it
+    double d1, d2;    // squared distances to the centre, and of its match to the centre's
+  };
+  struct Crossing {
+    Index from, to;
+    int scale;        // the ball it leaves
+    double s;         // where, along from -> to
+  };
+  std::vector<std::uint32_t> stamp;
+  std::uint32_t mark = 0;
+  std::vector<Index> stack;
+  std::vector<Reached> reached;
+  std::vector<Crossing> crossings;
+  std::vector<std::array<Index, 2>> pending, next;
+  std::vector<double> w1, w2, c1, c2;
+};
+
+void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match, std::span<const double> radii,
+                Index c, Walk& k) {
+  if (++k.mark == 0) std::fill(k.stamp.begin(), k.stamp.end(), 0), k.mark = 1;
+  const Vec3& o = mesh.points[c];
+  const Vec3& oc = match.nearest[c];
+  k.reached.assign(1, {c, 0, 0.0, 0.0});
+  k.crossings.clear();
+  k.pending.clear();
+  k.stamp[c] = k.mark;
+  auto edge = [&](Index v, Index w, int scale) {
+    const Vec3& p = mesh.points[v];
+    Vec3 vec = mesh.points[w] - p;
+    const double len_old = vec.norm();
+    if (!clip_to_sphere(o, radii[scale], p, vec)) {
+      k.stamp[w] = k.mark;
+      k.stack.push_back(w);
+      k.reached.push_back({w, scale, (mesh.points[w] - o).squaredNorm(), (match.nearest[w] - oc).squaredNorm()});
+    } else {
+      k.crossings.push_back({v, w, scale, len_old != 0 ? vec.norm() / len_old : 1.0});
+      k.next.push_back({v, w});
+    }
+  };
+  for (int scale = 0; scale < static_cast<int>(radii.size()); ++scale) {
+    k.next.clear();
+    if (scale == 0) k.stack.assign(1, c);
+    for (const auto& e : k.pending)
+      if (k.stamp[e[1]] != k.mark) edge(e[0], e[1], scale);  // an edge that left the smaller ball
+    while (!k.stack.empty()) {
+      const Index v = k.stack.back();
+      k.stack.pop_back();
+      const Vec3& p = mesh.points[v];
+      for (Index w : adj.neighbours(v)) {
+        if (k.stamp[w] == k.mark) continue;  // already a sample (and inside: its edges give none)
+        if (v != c && !((mesh.points[w] - p).dot(p - o) > 0)) continue;  // leads back towards the centre
+        edge(v, w, scale);
+      }
+    }
+    std::swap(k.pending, k.next);
+  }
+}
+
+}  // namespace
+
+void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const std::uint8_t> used,
+                      const std::vector<std::span<const double>>& curv, const Msdm2Match& match,
+                      const std::vector<std::span<const double>>& matched, std::span<const double> radii,
+                      double structure_weight, std::vector<double>& local) {
   const std::size_t n = mesh.points.size();
-  const double sigma = radius / 2, inv_two_var = 1 / (2 * sigma * sigma);
+  const int scales = static_cast<int>(radii.size());
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> stamp(n, 0);
-    std::vector<Index> stack;
-    std::vector<Sample> samples;
-    std::vector<double> w1, w2;
-    std::uint32_t mark = 0;
+    Walk k;
+    k.stamp.assign(n, 0);
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t c = 0; c < n; ++c) {
       if (!used[c]) continue;
-      if (++mark == 0) std::fill(stamp.begin(), stamp.end(), 0), mark = 1;
+      walk_balls(mesh, adj, match, radii, static_cast<Index>(c), k);
       const Vec3& o = mesh.points[c];
-      samples.assign(1, Sample{curv[c], matched[c], o, match.nearest[c]});
-      stack.assign(1, static_cast<Index>(c));
-      stamp[c] = mark;
-      while (!stack.empty()) {
-        const Index v = stack.back();
-        stack.pop_back();
-        const Vec3& p = mesh.points[v];
-        for (Index w : adj.neighbours(v)) {
-          Vec3 vec = mesh.points[w] - p;
-          if (v != c && !(vec.dot(p - o) > 0)) continue;
-          const double len_old = vec.norm();
-          const bool clipped = clip_to_sphere(o, radius, p, vec);
-          if (!clipped) {
-            if (stamp[w] == mark) continue;  // already a sample
-            stamp[w] = mark;
-            stack.push_back(w);
-          }
-          if (clipped && len_old != 0) {
-            // where the edge leaves the ball, both values interpolated along it
-            const double s = vec.norm() / len_old;
-            samples.push_back({(1 - s) * curv[v] + s * curv[w], (1 - s) * matched[v] + s * matched[w], p + vec,
-                               match.nearest[v] + s * (match.nearest[w] - match.nearest[v])});
-          } else {
-            samples.push_back({curv[w], matched[w], mesh.points[w], match.nearest[w]});
-          }
+      const Vec3& oc = match.nearest[c];
+      double score = 0;
+      for (int i = 0; i < scales; ++i) {
+        const double sigma = radii[i] / 2, g = 1 / (2 * sigma * sigma);
+        const std::span<const double> a = curv[i], b = matched[i];
+        k.w1.clear(), k.w2.clear(), k.c1.clear(), k.c2.clear();
+        for (const Walk::Reached& r : k.reached) {
+          if (r.scale > i) continue;
+          k.w1.push_back(std::exp(-r.d1 * g));
+          k.w2.push_back(std::exp(-r.d2 * g));
+          k.c1.push_back(a[r.vertex]);
+          k.c2.push_back(b[r.vertex]);
         }
+        for (const Walk::Crossing& x : k.crossings) {
+          if (x.scale != i) continue;
+          const Vec3 p1 = mesh.points[x.from] + x.s * (mesh.points[x.to] - mesh.points[x.from]);
+          const Vec3 p2 = match.nearest[x.from] + x.s * (match.nearest[x.to] - match.nearest[x.from]);
+          k.w1.push_back(std::exp(-(p1 - o).squaredNorm() * g));
+          k.w2.push_back(std::exp(-(p2 - oc).squaredNorm() * g));
+          k.c1.push_back((1 - x.s) * a[x.from] + x.s * a[x.to]);
+          k.c2.push_back((1 - x.s) * b[x.from] + x.s * b[x.to]);
+        }
+        // Gaussian-weighted means, spreads and covariance (MEPP2's compute_statistics).
+        const std::size_t m = k.w1.size();
+        double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
+        for (std::size_t j = 0; j < m; ++j) {
+          sw1 += k.w1[j], sw2 += k.w2[j];
+          m1 += k.c1[j] * k.w1[j], m2 += k.c2[j] * k.w2[j];
+        }
+        m1 /= sw1, m2 /= sw2;
+        double v1 = 0, v2 = 0, cov = 0;
+        for (std::size_t j = 0; j < m; ++j) {
+          const double d1 = k.c1[j] - m1, d2 = k.c2[j] - m2;
+          v1 += k.w1[j] * d1 * d1;
+          v2 += k.w2[j] * d2 * d2;
+          cov += k.w2[j] * d1 * d2;  // MEPP2: the second weights, over the first's sum
+        }
+        const double s1 = std::sqrt(v1 / sw1), s2 = std::sqrt(v2 / sw2);
+        const double s12 = std::sqrt((v1 / sw1) * (v2 / sw2));  // s1 s2, exactly cov for identical samples
+        cov /= sw1;
+        const double f1 = std::abs(m1 - m2) / (std::max(m1, m2) + 1);
+        const double f2 = std::abs(s1 - s2) / (std::max(s1, s2) + 1);
+        const double f3 = std::abs(s12 - cov) / (s12 + 1);
+        score += (f1 + f2 + structure_weight * f3) / (2 + structure_weight);
       }
-      // Gaussian weights of the distances to the vertex, and to its match.
-      double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
-      w1.resize(samples.size());
-      w2.resize(samples.size());
-      for (std::size_t i = 0; i < samples.size(); ++i) {
-        w1[i] = std::exp(-(samples[i].p1 - o).squaredNorm() * inv_two_var);
-        w2[i] = std::exp(-(samples[i].p2 - match.nearest[c]).squaredNorm() * inv_two_var);
-        sw1 += w1[i], sw2 += w2[i];
-        m1 += samples[i].c1 * w1[i], m2 += samples[i].c2 * w2[i];
-      }
-      m1 /= sw1, m2 /= sw2;
-      double v1 = 0, v2 = 0, cov = 0;
-      for (std::size_t i = 0; i < samples.size(); ++i) {
-        const double d1 = samples[i].c1 - m1, d2 = samples[i].c2 - m2;
-        v1 += w1[i] * d1 * d1;
-        v2 += w2[i] * d2 * d2;
-        cov += w2[i] * d1 * d2;  // MEPP2: the second weights, over the first's sum
-      }
-      const double s1 = std::sqrt(v1 / sw1), s2 = std::sqrt(v2 / sw2);
-      cov /= sw1;
-      const double f1 = std::abs(m1 - m2) / (std::max(m1, m2) + 1);
-      const double f2 = std::abs(s1 - s2) / (std::max(s1, s2) + 1);
-      const double f3 = std::abs(s1 * s2 - cov) / (s1 * s2 + 1);
-      local[c] += (f1 + f2 + structure_weight * f3) / (2 + structure_weight);
+      local[c] += score;
     }
   }
 }

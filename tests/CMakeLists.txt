@@ -29,6 +29,8 @@ add_executable(tpdm_tests
   test_reading.cpp
   test_render.cpp
   test_render_command.cpp
+  test_fmpd.cpp
+  test_msdm2.cpp
   test_report.cpp
   test_report_command.cpp
   test_roughness.cpp

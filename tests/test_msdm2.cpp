@@ -1,0 +1,112 @@
+// MSDM2 (src/msdm2*.cpp): MEPP2's values on the Bimba pair, zero for
+// identical meshes, monotone in noise, invariant to translation and scale
+// (not to rotation: its radii come from the axis-aligned box), the same bits
+// for any thread count.
+#include <gtest/gtest.h>
+
+#include "surfaces.hpp"
+#include "tpdm/distortion.hpp"
+#include "tpdm/error.hpp"
+#include "tpdm/io.hpp"
+#include "tpdm/msdm2.hpp"
+#include "tpdm/parallel.hpp"
+
+using namespace tpdm;
+using namespace tpdm::test;
+
+namespace {
+
+Mesh noisy(const Mesh& m, double amplitude) {
+  NoiseOptions o;
+  o.amplitude = amplitude;
+  return add_noise(m, o);
+}
+
+Mesh scaled(Mesh m, double s, const Vec3& shift) {
+  for (Vec3& p : m.points) p = s * p + shift;
+  return m;
+}
+
+}  // namespace
+
+TEST(Msdm2, BimbaPairGivesMepp2sValues) {
+  const Mesh original = read_mesh(TPDM_REPO_DATA "/bimba.off");
+  const Mesh deformed = read_mesh(TPDM_TEST_DATA "/bimba_deformed.obj");
+  const Msdm2Result r = msdm2(original, deformed);
+  // MEPP2 (commit d977d05): 0.390897 for the deformed mesh against the original, 0.372344 the other way.
+  EXPECT_NEAR(r.msdm2, 0.390897, 0.01 * 0.390897);
+  EXPECT_NEAR(r.reverse, 0.372344, 0.01 * 0.372344);
+  EXPECT_NEAR(r.msdm2, 0.390897, 1e-4);  // what it gives today: 0.390874, 0.372241
+  EXPECT_NEAR(r.reverse, 0.372344, 2e-4);
+  EXPECT_DOUBLE_EQ(r.symmetric, (r.msdm2 + r.reverse) / 2);
+  ASSERT_EQ(r.local.size(), deformed.points.size());
+  for (double x : r.local) EXPECT_TRUE(x >= 0 && x < 1) << x;
+  // One direction alone is the same number.
+  EXPECT_EQ(msdm2_direction(deformed, original).msdm2, r.msdm2);
+}
+
+TEST(Msdm2, IdenticalMeshesGiveZeroAndNoiseRaisesIt) {
+  const Mesh ref = torus(1.0, 0.4, 80, 40);
+  EXPECT_EQ(msdm2(ref, ref).symmetric, 0.0);
+  const Mesh bimba = read_mesh(TPDM_REPO_DATA "/bimba.off");
+  EXPECT_EQ(msdm2(bimba, bimba).msdm2, 0.0);
+  double last = 0;
+  for (double a : {0.0005, 0.001, 0.002, 0.004}) {
+    const double x = msdm2(ref, noisy(ref, a)).msdm2;
+    EXPECT_GT(x, last) << a;
+    last = x;
+  }
+}
+
+TEST(Msdm2, InvariantToTranslationAndScale) {
+  // A scanned mesh: on a regular grid MEPP2's walk meets exact ties (an edge
+  // square to the radius) that rounding after a motion breaks either way.
+  const Mesh ref = read_mesh(TPDM_REPO_DATA "/bimba.off"), dist = noisy(ref, 0.002);
+  const Vec3 shift(3, -1, 7);
+  for (bool barycentric : {false, true}) {
+    Msdm2Options o;
+    o.barycentric = barycentric;
+    const Msdm2Result base = msdm2(ref, dist, o);
+    // MEPP2's weights (by the unprojected vertex) depend on which of the
+    // triangles around an edge the closest point is taken on, which rounding
+    // after a motion can change: then the value moves a little.
+    const double tolerance = barycentric ? 1e-9 : 1e-4;
+    for (double s : {1.0, 100.0}) {
+      const Msdm2Result m = msdm2(scaled(ref, s, shift), scaled(dist, s, shift), o);
+      EXPECT_NEAR(m.msdm2, base.msdm2, tolerance) << s << " " << barycentric;
+      EXPECT_NEAR(m.reverse, base.reverse, tolerance) << s << " " << barycentric;
+    }
+  }
+}
+
+TEST(Msdm2, SameBitsForAnyThreadCount) {
+  const Mesh ref = torus(1.0, 0.4, 100, 50), dist = noisy(ref, 0.003);
+  set_thread_count(1);
+  const Msdm2Result one = msdm2(ref, dist);
+  set_thread_count(2);
+  const Msdm2Result two = msdm2(ref, dist);
+  set_thread_count(0);
+  EXPECT_EQ(one.msdm2, two.msdm2);
+  EXPECT_EQ(one.local, two.local);
+  EXPECT_EQ(one.local_reverse, two.local_reverse);
+}
+
+TEST(Msdm2, BarycentricOptionMovesTheValueLittle) {
+  const Mesh ref = torus(1.0, 0.4, 80, 40), dist = noisy(ref, 0.002);
+  Msdm2Options o;
+  o.barycentric = true;
+  const double mepp2 = msdm2(ref, dist).msdm2, exact = msdm2(ref, dist, o).msdm2;
+  EXPECT_NE(mepp2, exact);
+  EXPECT_NEAR(mepp2, exact, 0.05 * mepp2);
+}
+
+TEST(Msdm2, EmptyMeshesAndBadOptionsAreErrors) {
+  const Mesh ref = torus(1.0, 0.4, 20, 10);
+  EXPECT_THROW(msdm2(ref, Mesh{}), Error);
+  Msdm2Options o;
+  o.scales = 0;
+  EXPECT_THROW(validate(o), Error);
+  o = {};
+  o.pooling_exponent = 0.5;
+  EXPECT_THROW(validate(o), Error);
+}
