@@ -265,3 +265,39 @@ TEST(CompareCommand, FileNamesThatAreNotUtf8AreWrittenSafely) {
   EXPECT_EQ(j["tpdm"], 0.0);
   EXPECT_NE(j["reference"]["file"].get<std::string>().find("caf\xEF\xBF\xBD.off"), std::string::npos);
 }
+
+TEST(CompareCommand, Msdm2AndFmpdInTheJsonTheRowsAndEval) {
+  TempDir dir;
+  const std::string deformed = TPDM_TEST_DATA "/bimba_deformed.obj";
+  const Outcome r = run_tpdm({"compare", kBimba, deformed, "--metrics", "tpdm,msdm2,fmpd", "--json"}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  // The reference values (MEPP2 d977d05 and the authors' MATLAB code under Octave), within 1%.
+  EXPECT_NEAR(j["msdm2"]["msdm2"].get<double>(), 0.390897, 0.0039);
+  EXPECT_NEAR(j["msdm2"]["reference_to_distorted"].get<double>(), 0.372344, 0.0037);
+  EXPECT_NEAR(j["fmpd"]["fmpd"].get<double>(), 0.324829, 0.0032);
+  EXPECT_EQ(j["options"]["msdm2"]["scales"], 3);
+  EXPECT_EQ(j["options"]["fmpd"]["scale"], 8.0);
+  // The CSV row's columns, then a map of each.
+  const Outcome row = run_tpdm({"compare", kBimba, deformed, "--metrics", "msdm2,fmpd", "--csv", "-"}, dir);
+  const auto rows = csv_rows(row.out);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_NE(std::find(rows[0].begin(), rows[0].end(), "msdm2_symmetric"), rows[0].end());
+  EXPECT_NE(std::find(rows[0].begin(), rows[0].end(), "fmpd_unclamped"), rows[0].end());
+  for (const char* m : {"msdm2", "fmpd"}) {
+    const Outcome map = run_tpdm({"compare", kBimba, deformed, "--metrics", m, "--map-metric", m, "--map", dir.file("m.ply")}, dir);
+    EXPECT_EQ(map.code, 0) << map.err;
+    EXPECT_EQ(read_mesh(dir.file("m.ply")).points.size(), 8857u);
+  }
+  EXPECT_EQ(run_tpdm({"compare", kBimba, deformed, "--metrics", "tpdm", "--map-metric", "msdm2", "--map", dir.file("x.ply")}, dir).code, 2);
+  EXPECT_EQ(run_tpdm({"compare", kBimba, deformed, "--metrics", "msdm2", "--msdm2-scales", "0"}, dir).code, 2);
+  // eval: a column per metric.
+  std::string manifest = "model,reference,distorted,mos\n";
+  manifest += "bimba," + kBimba + "," + deformed + ",1\nbimba," + kBimba + "," + kBimba + ",0\n";
+  const Outcome e = run_tpdm({"eval", dir.write("m.csv", manifest), "--metrics", "tpdm,msdm2,fmpd", "--json"}, dir);
+  ASSERT_EQ(e.code, 0) << e.err;
+  const json k = json::parse(e.out);
+  for (const char* m : {"tpdm", "msdm2", "fmpd"}) EXPECT_DOUBLE_EQ(k["table"]["bimba"][m]["srocc"].get<double>(), 1.0) << m;
+  EXPECT_EQ(k["rows"][1]["msdm2"], 0.0);
+  EXPECT_EQ(k["rows"][1]["fmpd"], 0.0);
+}

@@ -62,6 +62,11 @@ class Result:
         the distorted surface.
     radius, epsilon: the curvature ball's radius and eq. 3's constant (absolute).
     distances: with metrics hausdorff or rms, the one-sided and symmetric values (a dict), else None.
+    msdm2, msdm2_reverse, msdm2_symmetric: with metric msdm2, MEPP2's value (the distorted mesh's vertices
+        matched onto the reference), the other direction and their mean; msdm2_local (per distorted vertex)
+        and msdm2_local_reverse (per reference vertex).
+    fmpd, fmpd_unclamped: with metric fmpd, min(1, 8 |R1 - R2|) and 8 |R1 - R2|; roughness_reference and
+        roughness_distorted: the local roughness per vertex of each mesh.
     warnings: every warning, stages: seconds per stage, statistics: the spread of LTPDM.
     to_dict(): the same fields as `tpdm compare --json`.
     """
@@ -78,6 +83,11 @@ class Result:
         self.misprojected = record.misprojected
         self.warnings = list(record.warnings)
         self.distances = record.distances
+        self.msdm2 = record.msdm2
+        self.msdm2_reverse = record.msdm2_reverse
+        self.msdm2_symmetric = record.msdm2_symmetric
+        self.fmpd = record.fmpd
+        self.fmpd_unclamped = record.fmpd_unclamped
 
     def _array(self, name):
         return self._record.per_vertex(name)
@@ -89,6 +99,13 @@ class Result:
     weight = property(lambda self: None if self.tpdm is None else self.rw_gamma * self.rw_kappa,
                       doc="RW_gamma * RW_kappa per reference vertex")
     distance = property(lambda self: self._array("distance"), doc="distance to the matched point, per vertex")
+    msdm2_local = property(lambda self: self._record.metric_per_vertex("msdm2"), doc="local MSDM2 per distorted vertex")
+    msdm2_local_reverse = property(lambda self: self._record.metric_per_vertex("msdm2_reverse"),
+                                   doc="local MSDM2 per reference vertex (the reference's vertices matched)")
+    roughness_reference = property(lambda self: self._record.metric_per_vertex("roughness_reference"),
+                                   doc="FMPD's local roughness per reference vertex")
+    roughness_distorted = property(lambda self: self._record.metric_per_vertex("roughness_distorted"),
+                                   doc="FMPD's local roughness per distorted vertex")
 
     def to_dict(self):
         """The fields of `tpdm compare --json` (a new dict each time)."""

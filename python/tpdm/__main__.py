@@ -25,7 +25,7 @@ def main(argv=None):
     b.add_argument("--workers", type=int, default=2, help="worker processes of the LocalCluster (default 2)")
     b.add_argument("--csv", help="write the rows as CSV (- for standard output, the default)")
     b.add_argument("--jsonl", help="write the rows as JSON lines (- for standard output)")
-    b.add_argument("--metrics", default="tpdm", help="any of tpdm,hausdorff,rms")
+    b.add_argument("--metrics", default="tpdm", help="any of tpdm,msdm2,fmpd,hausdorff,rms")
     b.add_argument("--samples-per-face", type=int, default=10, help="Hausdorff/RMS: points per triangle")
     b.add_argument("--threads", type=int, help="threads per worker (default: cores / workers for a LocalCluster)")
     b.add_argument("--quiet", "-q", action="store_true", help="no progress or summary on stderr")

@@ -222,3 +222,25 @@ def test_the_gil_is_released_while_the_library_computes():
 def test_threads_option_gives_the_same_bits(noisy_files):
     ref, noisy = noisy_files
     assert tpdm.compare(ref, noisy[0], threads=1).tpdm == tpdm.compare(ref, noisy[0], threads=2).tpdm
+
+
+def test_msdm2_and_fmpd_are_the_commands_with_their_maps():
+    deformed = REPO / "tests" / "data" / "bimba_deformed.obj"
+    expected = tpdm_json("compare", BIMBA, deformed, "--metrics", "msdm2,fmpd", "--json")
+    r = tpdm.compare(str(BIMBA), str(deformed), metrics="msdm2,fmpd")
+    assert r.tpdm is None
+    assert r.msdm2 == expected["msdm2"]["msdm2"] and r.msdm2_reverse == expected["msdm2"]["reference_to_distorted"]
+    assert r.fmpd == expected["fmpd"]["fmpd"] and r.fmpd_unclamped == expected["fmpd"]["unclamped"]
+    assert r.to_dict()["msdm2"] == expected["msdm2"]
+    assert abs(r.msdm2 - 0.390897) < 0.01 * 0.390897 and abs(r.fmpd - 0.324829) < 0.01 * 0.324829
+    # The maps: MSDM2 per vertex of each side, pooled as the global value; FMPD's roughness of each mesh.
+    assert r.msdm2_local.shape == (8857,) and r.msdm2_local_reverse.shape == (8857,)
+    assert np.mean(r.msdm2_local ** 3) ** (1 / 3) == pytest.approx(r.msdm2, rel=1e-12)
+    assert r.roughness_reference.shape == (8857,) and (r.roughness_distorted >= 0).all()
+    # Their options are keywords too, checked.
+    fewer = tpdm.compare(str(BIMBA), str(deformed), metrics="msdm2", msdm2_scales=1)
+    assert fewer.msdm2 != r.msdm2
+    with pytest.raises(tpdm.UsageError):
+        tpdm.compare(str(BIMBA), str(deformed), metrics="fmpd", fmpd_exponent=0.0)
+    with pytest.raises(TypeError, match="msdm2_scales"):
+        tpdm.compare(str(BIMBA), str(deformed), metrics="msdm2", msdm2_scale=2)
