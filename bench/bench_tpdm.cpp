@@ -163,7 +163,8 @@ int main(int argc, char** argv) {
   std::string sizes_arg = "10k,100k,1M,4M", json_path, dir = (std::filesystem::temp_directory_path() / "tpdm_bench").string();
   std::size_t sweep_size = 1000000, retri_max = 1000000;
   std::string scaling_arg = "100k,4M";
-  bool sweep = true, scaling = true, threads_check = true, render = true, hubs = true;
+  bool sweep = true, scaling = true, threads_check = true, render = true, hubs = true, other_metrics = true;
+  std::size_t metrics_size = 1000000;
   std::size_t hub_size = 200000;
   int repeats = 3;
   for (int i = 1; i < argc; ++i) {
@@ -180,6 +181,9 @@ int main(int argc, char** argv) {
     else if (a == "--no-threads") threads_check = false;
     else if (a == "--no-render") render = false;
     else if (a == "--no-hubs") hubs = false;
+    else if (a == "--no-metrics") other_metrics = false;
+    else if (a == "--metrics-size") metrics_size = parse_sizes(next()).at(0);
+    else if (a == "--only-metrics") sizes_arg.clear(), sweep = scaling = threads_check = render = hubs = false;
     else if (a == "--hub-size") hub_size = parse_sizes(next()).at(0);
     else if (a == "--only-render-hubs") sizes_arg.clear(), sweep = scaling = threads_check = false;
     else if (a == "--repeats") repeats = std::max(1, std::atoi(next().c_str()));
@@ -188,7 +192,8 @@ int main(int argc, char** argv) {
                   "                  [--retriangulated-max 1M] (largest size also compared re-triangulated)\n"
                   "                  [--scaling-sizes 100k,4M] [--no-sweep] [--no-scaling] [--no-threads]\n"
                   "                  [--repeats 3] (curvature timings of the sweep, scaling and thread check: min of N)\n"
-                  "                  [--no-render] [--no-hubs] [--hub-size 200k] [--only-render-hubs]\n");
+                  "                  [--no-render] [--no-hubs] [--hub-size 200k] [--only-render-hubs]\n"
+                  "                  [--no-metrics] [--metrics-size 1M] [--only-metrics] (MSDM2 and FMPD)\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -375,6 +380,28 @@ int main(int argc, char** argv) {
                       {"read_seconds", read}, {"compare_seconds", c}, {"tpdm", r.tpdm}});
     }
     report["hubs"] = rows;
+  }
+
+  // 7. MSDM2 and FMPD (issue 16) of a noisy pair, in memory: FMPD, MSDM2 in
+  // MEPP2's direction alone, and both directions (what compare --metrics msdm2 computes).
+  if (other_metrics) {
+    const Mesh ref = bench::bumpy_torus_of_size(metrics_size);
+    NoiseOptions noise;
+    noise.amplitude = 0.001;
+    const Mesh dist = add_noise(ref, noise);
+    FmpdResult f;
+    const double fmpd_s = timed([&] { f = fmpd(ref, dist); });
+    Msdm2Direction one;
+    const double one_s = timed([&] { one = msdm2_direction(dist, ref); });
+    Msdm2Result both;
+    const double both_s = timed([&] { both = msdm2(ref, dist); });
+    std::printf("\nother metrics, %zu-vertex noisy pair in memory: FMPD %.4f (unclamped %.4f) in %.2f s; MSDM2 %.4f in %.2f s "
+                "(MEPP2's direction), both directions %.2f s\n",
+                ref.points.size(), f.fmpd, f.unclamped, fmpd_s, one.msdm2, one_s, both_s);
+    report["other_metrics"] = {{"vertices", ref.points.size()}, {"fmpd", f.fmpd}, {"fmpd_unclamped", f.unclamped},
+                               {"fmpd_seconds", fmpd_s},
+                               {"msdm2", one.msdm2}, {"msdm2_one_direction_seconds", one_s},
+                               {"msdm2_both_directions_seconds", both_s}};
   }
 
   if (!json_path.empty()) {
