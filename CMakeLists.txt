@@ -67,6 +67,7 @@ add_library(tpdm
   src/distance_map.cpp
   src/fmpd.cpp
   src/fmpd_roughness.cpp
+  src/exp_negative.cpp
   src/msdm2.cpp
   src/msdm2_curvature.cpp
   src/msdm2_statistics.cpp

@@ -33,18 +33,19 @@ double largest_side(const Mesh& m) {
 }
 
 // What a mesh needs, computed once: its connectivity, the index of its
-// triangles, and its curvature at each radius asked for.
+// triangles, and its curvatures at each set of radii asked for.
 struct Prepared {
   const Mesh& mesh;
   Adjacency adjacency;
   SurfaceIndex index;
   std::vector<std::uint8_t> used;
-  std::map<std::pair<double, double>, std::vector<double>> curvature;  // by (radius, unit)
+  using Radii = std::pair<std::vector<double>, double>;  // the radii and the unit
+  std::map<Radii, std::vector<std::vector<double>>> curvature;
   explicit Prepared(const Mesh& m) : mesh(m), adjacency(build_adjacency(m)), index(m), used(referenced_vertices(m)) {}
-  const std::vector<double>& curvature_at(double radius, double unit) {
-    auto it = curvature.find({radius, unit});
+  const std::vector<std::vector<double>>& curvature_at(const std::vector<double>& radii, double unit) {
+    auto it = curvature.find({radii, unit});
     if (it == curvature.end())
-      it = curvature.emplace(std::make_pair(radius, unit), detail::msdm2_curvature(mesh, adjacency, radius, unit)).first;
+      it = curvature.emplace(Radii{radii, unit}, detail::msdm2_curvature(mesh, adjacency, radii, unit)).first;
     return it->second;
   }
 };
@@ -58,11 +59,14 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
   d.local.assign(n, 0.0);
   std::vector<std::vector<double>> matched(o.scales, std::vector<double>(n));
   std::vector<std::span<const double>> cs, ms;
-  std::vector<double> radii;
+  std::vector<double> curvature_radii, radii;
+  for (int i = 0; i < o.scales; ++i) curvature_radii.push_back((o.radius_first + o.radius_step * i) * d.largest_side);
+  const auto& cts = t.curvature_at(curvature_radii, d.largest_side);
+  const auto& css = s.curvature_at(curvature_radii, d.largest_side);
   for (int i = 0; i < o.scales; ++i) {
-    const double radius = (o.radius_first + o.radius_step * i) * d.largest_side;
-    const std::vector<double>& ct = t.curvature_at(radius, d.largest_side);
-    cs.emplace_back(s.curvature_at(radius, d.largest_side));
+    const double radius = curvature_radii[i];
+    const std::vector<double>& ct = cts[i];
+    cs.emplace_back(css[i]);
     // The target's curvature at each match, interpolated over its triangle.
     std::vector<double>& mi = matched[i];
 #pragma omp parallel for schedule(static)

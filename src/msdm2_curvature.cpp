@@ -13,30 +13,41 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Clips v, from p inside the sphere (o, r), to the sphere; whether it was
-// clipped. A zero v is not (MEPP2: below an absolute 2.2e-16).
-bool clip_to_sphere(const Vec3& o, double r, const Vec3& p, Vec3& v) {
-  const Vec3 w = p - o;
-  const double a = v.squaredNorm();
-  if (a == 0) return false;
-  const double b = 2 * v.dot(w), c = w.squaredNorm() - r * r;
-  const double delta = b * b - 4 * a * c;
-  if (delta < 0) return true;  // rounding: p on the sphere
-  const double t = (-b + std::sqrt(delta)) / (2 * a);
-  if (t >= 1) return false;
-  v *= t;
-  return true;
+// A symmetric 3x3 tensor: xx, yy, zz, xy, xz, yz.
+using Sym3 = std::array<double, 6>;
+
+void add_outer(Sym3& t, double c, const Vec3& e) {
+  t[0] += c * e.x() * e.x(), t[1] += c * e.y() * e.y(), t[2] += c * e.z() * e.z();
+  t[3] += c * e.x() * e.y(), t[4] += c * e.x() * e.z(), t[5] += c * e.y() * e.z();
+}
+
+// The mean of the two largest eigenvalues of t in absolute value.
+double mean_of_largest_two(const Sym3& s) {
+  Eigen::Vector3d lambda;
+  if (s[3] == 0 && s[4] == 0 && s[5] == 0) {
+    lambda = {s[0], s[1], s[2]};
+  } else {
+    Eigen::Matrix3d t;
+    t << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(t, Eigen::EigenvaluesOnly);  // closed form (3x3)
+    lambda = solver.eigenvalues();
+  }
+  std::array<double, 3> a = {std::abs(lambda[0]), std::abs(lambda[1]), std::abs(lambda[2])};
+  std::sort(a.begin(), a.end());
+  return (a[2] + a[1]) / 2;
 }
 
 }  // namespace
 
-std::vector<double> msdm2_curvature(const Mesh& mesh, const Adjacency& adj, double radius, double unit) {
-  const std::size_t n = mesh.points.size(), ne = adj.edge_count();
+std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacency& adj, std::span<const double> radii,
+                                                 double unit) {
+  const std::size_t n = mesh.points.size(), ne = adj.edge_count(), scales = radii.size();
   // Each interior edge's signed dihedral angle beta = asin((n_a x n_b) . e),
   // e from the larger vertex to the smaller, n_a the unit normal of the
-  // triangle that runs from the smaller to the larger.
-  std::vector<double> beta(ne, 0.0);
-  std::vector<std::uint8_t> interior(ne, 0);
+  // triangle that runs from the smaller to the larger; kept as beta / |e|,
+  // since the edge e, clipped to t e, adds (beta / |t e|) (t e)(t e)^T = t (beta / |e|) e e^T.
+  std::vector<double> kappa(ne, 0.0);
 #pragma omp parallel for schedule(static)
   for (std::size_t e = 0; e < ne; ++e) {
     if (adj.edge_kind[e] != EdgeKind::interior) continue;
@@ -49,54 +60,80 @@ std::vector<double> msdm2_curvature(const Mesh& mesh, const Adjacency& adj, doub
     const Vec3 d = mesh.points[adj.edge_vertices[e][0]] - mesh.points[adj.edge_vertices[e][1]];
     const double l = d.norm();
     if (l == 0) continue;
-    beta[e] = std::asin(std::clamp(na.cross(nb).dot(d) / l, -1.0, 1.0));
-    interior[e] = 1;
+    kappa[e] = std::asin(std::clamp(na.cross(nb).dot(d) / l, -1.0, 1.0)) / l;
   }
-  std::vector<double> out(n, 0.0);
+  std::vector<std::vector<double>> out(scales, std::vector<double>(n, 0.0));
 #pragma omp parallel
   {
     std::vector<std::uint32_t> stamp(n, 0);
     std::vector<Index> stack;
+    struct Edge {
+      Index from, to, id;
+    };
+    std::vector<Edge> pending, next;
+    std::vector<Sym3> inside(scales), clipped(scales);
     std::uint32_t mark = 0;
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t c = 0; c < n; ++c) {
       if (adj.ring_offset[c] == adj.ring_offset[c + 1]) continue;
       if (++mark == 0) std::fill(stamp.begin(), stamp.end(), 0), mark = 1;
       const Vec3& o = mesh.points[c];
-      Eigen::Matrix3d t = Eigen::Matrix3d::Zero();
-      stack.assign(1, static_cast<Index>(c));
-      stamp[c] = mark;
-      while (!stack.empty()) {
-        const Index v = stack.back();
-        stack.pop_back();
-        const Vec3& p = mesh.points[v];
-        const auto ring = adj.neighbours(v);
-        const auto edges = adj.neighbour_edges(v);
-        for (std::size_t k = 0; k < ring.size(); ++k) {
-          const Index w = ring[k];
-          Vec3 vec = mesh.points[w] - p;
-          // From the centre every edge; further on, the edges that lead away from it.
-          if (v != c && !(vec.dot(p - o) > 0)) continue;
-          const bool clipped = clip_to_sphere(o, radius, p, vec);
-          const double len = vec.norm();
-          if (interior[edges[k]] && len > 0) t += (beta[edges[k]] / len) * (vec * vec.transpose());
-          if (!clipped && stamp[w] != mark) {
-            stamp[w] = mark;
-            stack.push_back(w);
+      std::fill(inside.begin(), inside.end(), Sym3{});
+      std::fill(clipped.begin(), clipped.end(), Sym3{});
+      // The edge v -> w at scale s: inside the ball, it counts whole at s and
+      // every larger scale; leaving it, clipped at s, and again at s + 1.
+      // MEPP2's clip: a zero edge or a miss (rounding, v on the sphere) is not cut.
+      auto examine = [&](const Edge& x, std::size_t s) {
+        const Vec3& p = mesh.points[x.from];
+        const Vec3& q = mesh.points[x.to];
+        const Vec3 e = q - p;
+        const double r = radii[s], a = e.squaredNorm();
+        double t = 1;
+        bool in = a == 0 || (q - o).squaredNorm() < r * r;
+        if (!in) {
+          const Vec3 u = p - o;
+          const double b = 2 * e.dot(u), delta = b * b - 4 * a * (u.squaredNorm() - r * r);
+          if (delta >= 0) {
+            t = (-b + std::sqrt(delta)) / (2 * a);
+            if (t >= 1) in = true, t = 1;
           }
         }
+        if (in) {
+          add_outer(inside[s], kappa[x.id], e);
+          if (stamp[x.to] != mark) stamp[x.to] = mark, stack.push_back(x.to);
+        } else {
+          add_outer(clipped[s], t * kappa[x.id], e);
+          next.push_back(x);
+        }
+      };
+      stamp[c] = mark;
+      stack.assign(1, static_cast<Index>(c));
+      pending.clear();
+      for (std::size_t s = 0; s < scales; ++s) {
+        next.clear();
+        for (const Edge& x : pending) examine(x, s);
+        while (!stack.empty()) {
+          const Index v = stack.back();
+          stack.pop_back();
+          const Vec3& p = mesh.points[v];
+          const auto ring = adj.neighbours(v);
+          const auto edges = adj.neighbour_edges(v);
+          for (std::size_t k = 0; k < ring.size(); ++k) {
+            // From the centre every edge; further on, the edges that lead away from it.
+            if (v != c && !((mesh.points[ring[k]] - p).dot(p - o) > 0)) continue;
+            examine({v, ring[k], edges[k]}, s);
+          }
+        }
+        std::swap(pending, next);
       }
-      t /= kPi * radius * radius;
-      Eigen::Vector3d lambda;
-      if (t(0, 1) == 0 && t(0, 2) == 0 && t(1, 2) == 0) {
-        lambda = t.diagonal();
-      } else {
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(t, Eigen::EigenvaluesOnly);
-        lambda = solver.eigenvalues();
+      Sym3 whole{};
+      for (std::size_t s = 0; s < scales; ++s) {
+        Sym3 t = clipped[s];
+        for (int j = 0; j < 6; ++j) whole[j] += inside[s][j], t[j] += whole[j];
+        const double area = kPi * radii[s] * radii[s];
+        for (double& x : t) x /= area;
+        out[s][c] = unit * mean_of_largest_two(t);
       }
-      std::array<double, 3> a = {std::abs(lambda[0]), std::abs(lambda[1]), std::abs(lambda[2])};
-      std::sort(a.begin(), a.end());
-      out[c] = unit * (a[2] + a[1]) / 2;
     }
   }
   return out;

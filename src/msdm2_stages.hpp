@@ -13,10 +13,12 @@
 
 namespace tpdm::detail {
 
-// Per vertex, the mean of the two largest principal curvatures in absolute
-// value times `unit`: the normal-cycle tensor summed over the edges that
-// MEPP2's walk reaches within `radius`, over pi radius^2.
-std::vector<double> msdm2_curvature(const Mesh& mesh, const Adjacency& adjacency, double radius, double unit);
+// Per radius (increasing) and vertex, the mean of the two largest principal
+// curvatures in absolute value times `unit`: the normal-cycle tensor summed
+// over the edges that MEPP2's walk reaches within the radius, over pi r^2.
+// The balls of all radii come from one walk.
+std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacency& adjacency,
+                                                 std::span<const double> radii, double unit);
 
 // Each vertex of `sampled` on `target`: its closest point, the triangle, and
 // the weights of that triangle's three vertices for interpolating a value.

@@ -6,27 +6,12 @@
 #include <cmath>
 #include <limits>
 
+#include "exp_negative.hpp"
 #include "msdm2_stages.hpp"
 
 namespace tpdm::detail {
 
 namespace {
-
-// MEPP2's clip of the statistics walk (sphere_clip_vector_msdm2), unlike the
-// curvature's: a zero v, a miss or a negative t count as clipped and leave v
-// as it is; a t below 1e-16 becomes 0.01.
-bool clip_to_sphere(const Vec3& o, double r, const Vec3& p, Vec3& v) {
-  const Vec3 w = p - o;
-  const double a = v.squaredNorm(), b = 2 * v.dot(w), c = w.squaredNorm() - r * r;
-  const double delta = b * b - 4 * a * c;
-  if (a == 0 || delta < 0) return true;
-  double t = (-b + std::sqrt(delta)) / (2 * a);
-  if (t < 0) return true;
-  if (t >= 1) return false;
-  if (t < 1e-16) t = 0.01;
-  v *= t;
-  return true;
-}
 
 // Heron's formula, 0 for a degenerate triangle.
 double heron(double a, double b, double c) {
@@ -84,23 +69,21 @@ namespace {
 // takes the centre, each vertex it reaches (through edges that lead away from
 // the centre and end inside the ball) once, and the point where each such edge
 // leaves the ball. The balls are nested, so the walk at each larger radius
-// goes on from the edges that left the smaller one.
+// goes on from the edges that left the smaller one; the vertices and the
+// crossings come out in the order of the scales.
 struct Walk {
-  struct Reached {
-    Index vertex;
-    int scale;        // the first scale whose ball holds it
-    double d1, d2;    // squared distances to the centre, and of its match to the centre's
-  };
   struct Crossing {
     Index from, to;
-    int scale;        // the ball it leaves
-    double s;         // where, along from -> to
+    double s;  // where, along from -> to
   };
   std::vector<std::uint32_t> stamp;
   std::uint32_t mark = 0;
   std::vector<Index> stack;
-  std::vector<Reached> reached;
-  std::vector<Crossing> crossings;
+  std::vector<Index> vertex;             // the vertices reached
+  std::vector<double> d1, d2;            // their squared distances to the centre, and their matches' to its match
+  std::vector<std::size_t> vertex_end;   // per scale, the end of its vertices (they are a prefix)
+  std::vector<Crossing> crossings;       // per scale, its own
+  std::vector<std::size_t> crossing_end;
   std::vector<std::array<Index, 2>> pending, next;
   std::vector<double> w1, w2, c1, c2;
 };
@@ -110,38 +93,61 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
   if (++k.mark == 0) std::fill(k.stamp.begin(), k.stamp.end(), 0), k.mark = 1;
   const Vec3& o = mesh.points[c];
   const Vec3& oc = match.nearest[c];
-  k.reached.assign(1, {c, 0, 0.0, 0.0});
+  k.vertex.assign(1, c);
+  k.d1.assign(1, 0.0);
+  k.d2.assign(1, 0.0);
+  k.vertex_end.clear();
   k.crossings.clear();
+  k.crossing_end.clear();
   k.pending.clear();
   k.stamp[c] = k.mark;
-  auto edge = [&](Index v, Index w, int scale) {
+  // The edge v -> w at radius r: w a sample if inside, else the crossing
+  // (MEPP2's clip when the end is not inside, which rounding may still find so).
+  auto edge = [&](Index v, Index w, double r) __attribute__((always_inline)) {
     const Vec3& p = mesh.points[v];
-    Vec3 vec = mesh.points[w] - p;
-    const double len_old = vec.norm();
-    if (!clip_to_sphere(o, radii[scale], p, vec)) {
+    const Vec3& q = mesh.points[w];
+    const Vec3 e = q - p;
+    const double dw = (q - o).squaredNorm(), a = e.squaredNorm();
+    bool inside = a > 0 && dw < r * r;
+    double s = 1;
+    if (!inside && a > 0) {
+      const Vec3 u = p - o;
+      const double b = 2 * e.dot(u), cc = u.squaredNorm() - r * r, delta = b * b - 4 * a * cc;
+      if (delta >= 0) {
+        const double t = (-b + std::sqrt(delta)) / (2 * a);
+        if (t >= 1) inside = true;
+        else if (t >= 0) s = t < 1e-16 ? 0.01 : t;
+      }
+    }
+    if (inside) {
       k.stamp[w] = k.mark;
       k.stack.push_back(w);
-      k.reached.push_back({w, scale, (mesh.points[w] - o).squaredNorm(), (match.nearest[w] - oc).squaredNorm()});
+      k.vertex.push_back(w);
+      k.d1.push_back(dw);
+      k.d2.push_back((match.nearest[w] - oc).squaredNorm());
     } else {
-      k.crossings.push_back({v, w, scale, len_old != 0 ? vec.norm() / len_old : 1.0});
+      k.crossings.push_back({v, w, s});
       k.next.push_back({v, w});
     }
   };
-  for (int scale = 0; scale < static_cast<int>(radii.size()); ++scale) {
+  for (std::size_t scale = 0; scale < radii.size(); ++scale) {
+    const double r = radii[scale];
     k.next.clear();
     if (scale == 0) k.stack.assign(1, c);
     for (const auto& e : k.pending)
-      if (k.stamp[e[1]] != k.mark) edge(e[0], e[1], scale);  // an edge that left the smaller ball
+      if (k.stamp[e[1]] != k.mark) edge(e[0], e[1], r);  // an edge that left the smaller ball
     while (!k.stack.empty()) {
       const Index v = k.stack.back();
       k.stack.pop_back();
-      const Vec3& p = mesh.points[v];
+      const Vec3 u = mesh.points[v] - o;
       for (Index w : adj.neighbours(v)) {
         if (k.stamp[w] == k.mark) continue;  // already a sample (and inside: its edges give none)
-        if (v != c && !((mesh.points[w] - p).dot(p - o) > 0)) continue;  // leads back towards the centre
-        edge(v, w, scale);
+        if (v != c && !((mesh.points[w] - mesh.points[v]).dot(u) > 0)) continue;  // leads back towards the centre
+        edge(v, w, r);
       }
     }
+    k.vertex_end.push_back(k.vertex.size());
+    k.crossing_end.push_back(k.crossings.size());
     std::swap(k.pending, k.next);
   }
 }
@@ -153,7 +159,7 @@ void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const st
                       const std::vector<std::span<const double>>& matched, std::span<const double> radii,
                       double structure_weight, std::vector<double>& local) {
   const std::size_t n = mesh.points.size();
-  const int scales = static_cast<int>(radii.size());
+  const std::size_t scales = radii.size();
 #pragma omp parallel
   {
     Walk k;
@@ -165,28 +171,30 @@ void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const st
       const Vec3& o = mesh.points[c];
       const Vec3& oc = match.nearest[c];
       double score = 0;
-      for (int i = 0; i < scales; ++i) {
+      for (std::size_t i = 0; i < scales; ++i) {
         const double sigma = radii[i] / 2, g = 1 / (2 * sigma * sigma);
         const std::span<const double> a = curv[i], b = matched[i];
-        k.w1.clear(), k.w2.clear(), k.c1.clear(), k.c2.clear();
-        for (const Walk::Reached& r : k.reached) {
-          if (r.scale > i) continue;
-          k.w1.push_back(std::exp(-r.d1 * g));
-          k.w2.push_back(std::exp(-r.d2 * g));
-          k.c1.push_back(a[r.vertex]);
-          k.c2.push_back(b[r.vertex]);
+        // The samples: the vertices of every ball up to this one, then this ball's crossings.
+        const std::size_t nv = k.vertex_end[i], x0 = i ? k.crossing_end[i - 1] : 0, m = nv + k.crossing_end[i] - x0;
+        k.w1.resize(m), k.w2.resize(m), k.c1.resize(m), k.c2.resize(m);
+        for (std::size_t j = 0; j < nv; ++j) {
+          k.w1[j] = k.d1[j] * g;
+          k.w2[j] = k.d2[j] * g;
+          k.c1[j] = a[k.vertex[j]];
+          k.c2[j] = b[k.vertex[j]];
         }
-        for (const Walk::Crossing& x : k.crossings) {
-          if (x.scale != i) continue;
+        for (std::size_t j = nv; j < m; ++j) {
+          const Walk::Crossing& x = k.crossings[x0 + j - nv];
           const Vec3 p1 = mesh.points[x.from] + x.s * (mesh.points[x.to] - mesh.points[x.from]);
           const Vec3 p2 = match.nearest[x.from] + x.s * (match.nearest[x.to] - match.nearest[x.from]);
-          k.w1.push_back(std::exp(-(p1 - o).squaredNorm() * g));
-          k.w2.push_back(std::exp(-(p2 - oc).squaredNorm() * g));
-          k.c1.push_back((1 - x.s) * a[x.from] + x.s * a[x.to]);
-          k.c2.push_back((1 - x.s) * b[x.from] + x.s * b[x.to]);
+          k.w1[j] = (p1 - o).squaredNorm() * g;
+          k.w2[j] = (p2 - oc).squaredNorm() * g;
+          k.c1[j] = (1 - x.s) * a[x.from] + x.s * a[x.to];
+          k.c2[j] = (1 - x.s) * b[x.from] + x.s * b[x.to];
         }
+        exp_negative(k.w1.data(), m);
+        exp_negative(k.w2.data(), m);
         // Gaussian-weighted means, spreads and covariance (MEPP2's compute_statistics).
-        const std::size_t m = k.w1.size();
         double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
         for (std::size_t j = 0; j < m; ++j) {
           sw1 += k.w1[j], sw2 += k.w2[j];
