@@ -29,6 +29,7 @@ add_executable(tpdm_tests
   test_reading.cpp
   test_render.cpp
   test_render_command.cpp
+  test_exp_negative.cpp
   test_fmpd.cpp
   test_msdm2.cpp
   test_report.cpp
