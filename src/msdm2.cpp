@@ -57,28 +57,27 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
   if (!(d.largest_side > 0)) throw Error(ErrorCode::bad_input, "MSDM2: the mesh is flat along every axis (no extent)");
   const detail::Msdm2Match match = detail::msdm2_match(s.mesh, t.mesh, t.index, o.barycentric);
   d.local.assign(n, 0.0);
-  std::vector<std::vector<double>> matched(o.scales, std::vector<double>(n));
-  std::vector<std::span<const double>> cs, ms;
   std::vector<double> curvature_radii, radii;
-  for (int i = 0; i < o.scales; ++i) curvature_radii.push_back((o.radius_first + o.radius_step * i) * d.largest_side);
-  const auto& cts = t.curvature_at(curvature_radii, d.largest_side);
-  const auto& css = s.curvature_at(curvature_radii, d.largest_side);
   for (int i = 0; i < o.scales; ++i) {
-    const double radius = curvature_radii[i];
-    const std::vector<double>& ct = cts[i];
-    cs.emplace_back(css[i]);
-    // The target's curvature at each match, interpolated over its triangle.
-    std::vector<double>& mi = matched[i];
-#pragma omp parallel for schedule(static)
-    for (std::size_t v = 0; v < n; ++v) {
-      const Triangle& f = t.mesh.triangles[match.face[v]];
-      const auto& w = match.weight[v];
-      mi[v] = w[0] * ct[f[0]] + w[1] * ct[f[1]] + w[2] * ct[f[2]];
-    }
-    ms.emplace_back(mi);
-    radii.push_back(o.neighbourhood_factor * radius);
+    curvature_radii.push_back((o.radius_first + o.radius_step * i) * d.largest_side);
+    radii.push_back(o.neighbourhood_factor * curvature_radii.back());
   }
-  detail::msdm2_add_scales(s.mesh, s.adjacency, s.used, cs, match, ms, radii, o.structure_weight, d.local);
+  const auto& cs = s.curvature_at(curvature_radii, d.largest_side);
+  const auto& ct = t.curvature_at(curvature_radii, d.largest_side);
+  // Per vertex: its curvature at each scale, then the target's at its match,
+  // interpolated over the matched triangle.
+  const std::size_t stride = 2 * static_cast<std::size_t>(o.scales);
+  std::vector<double> values(n * stride);
+#pragma omp parallel for schedule(static)
+  for (std::size_t v = 0; v < n; ++v) {
+    const Triangle& f = t.mesh.triangles[match.face[v]];
+    const auto& w = match.weight[v];
+    for (int i = 0; i < o.scales; ++i) {
+      values[v * stride + i] = cs[i][v];
+      values[v * stride + o.scales + i] = w[0] * ct[i][f[0]] + w[1] * ct[i][f[1]] + w[2] * ct[i][f[2]];
+    }
+  }
+  detail::msdm2_add_scales(s.mesh, s.adjacency, s.used, values, match, radii, o.structure_weight, d.local);
   for (double& x : d.local) x /= o.scales;
   const double p = o.pooling_exponent;
   const std::size_t count = ordered_sum(n, std::size_t{0}, [&](std::size_t& c, std::size_t v) { c += s.used[v]; });

@@ -31,12 +31,12 @@ Msdm2Match msdm2_match(const Mesh& sampled, const Mesh& target, const SurfaceInd
 
 // Adds to local[v], for each used vertex v of `sampled`, its score at each
 // scale i: (f1 + f2 + w f3) / (2 + w) from the Gaussian-weighted statistics
-// of curvature[i] and matched[i] over a ball of radii[i] (increasing). The
-// balls of all scales come from one walk (each one's samples are those of
-// MEPP2's walk at its radius).
+// of the curvatures over a ball of radii[i] (increasing). values holds, per
+// vertex, its curvature at each scale, then the target's at its match
+// (2 x scales numbers). The balls of all scales come from one walk (each
+// one's samples are those of MEPP2's walk at its radius).
 void msdm2_add_scales(const Mesh& sampled, const Adjacency& adjacency, std::span<const std::uint8_t> used,
-                      const std::vector<std::span<const double>>& curvature, const Msdm2Match& match,
-                      const std::vector<std::span<const double>>& matched, std::span<const double> radii,
+                      std::span<const double> values, const Msdm2Match& match, std::span<const double> radii,
                       double structure_weight, std::vector<double>& local);
 
 }  // namespace tpdm::detail

@@ -72,20 +72,17 @@ namespace {
 // goes on from the edges that left the smaller one; the vertices and the
 // crossings come out in the order of the scales.
 struct Walk {
-  struct Crossing {
-    Index from, to;
-    double s;  // where, along from -> to
-  };
   std::vector<std::uint32_t> stamp;
   std::uint32_t mark = 0;
   std::vector<Index> stack;
-  std::vector<Index> vertex;             // the vertices reached
-  std::vector<double> d1, d2;            // their squared distances to the centre, and their matches' to its match
-  std::vector<std::size_t> vertex_end;   // per scale, the end of its vertices (they are a prefix)
-  std::vector<Crossing> crossings;       // per scale, its own
+  std::vector<Index> vertex;                  // the vertices reached
+  std::vector<double> d1, d2;                 // their squared distances to the centre, and their matches' to its match
+  std::vector<std::size_t> vertex_end;        // per scale, the end of its vertices (they are a prefix)
+  std::vector<std::array<Index, 2>> crossing; // per scale, the edges that leave its ball
   std::vector<std::size_t> crossing_end;
-  std::vector<std::array<Index, 2>> pending, next;
-  std::vector<double> w1, w2, c1, c2;
+  std::vector<std::array<Index, 2>> pending;  // the edges that left the last ball
+  std::vector<double> qa, qb, qc, s;          // per crossing, its quadratic and where it crosses
+  std::vector<double> w1, w2, c1, c2;         // per scale and sample, the weights and the values
 };
 
 void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match, std::span<const double> radii,
@@ -97,69 +94,84 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
   k.d1.assign(1, 0.0);
   k.d2.assign(1, 0.0);
   k.vertex_end.clear();
-  k.crossings.clear();
+  k.crossing.clear();
   k.crossing_end.clear();
-  k.pending.clear();
   k.stamp[c] = k.mark;
-  // The edge v -> w at radius r: w a sample if inside, else the crossing
-  // (MEPP2's clip when the end is not inside, which rounding may still find so).
-  auto edge = [&](Index v, Index w, double r) __attribute__((always_inline)) {
-    const Vec3& p = mesh.points[v];
+  // The edge v -> w: a sample if w is inside the ball, else a crossing (and
+  // an edge of zero length, as MEPP2).
+  auto edge = [&](Index v, Index w, double r2) __attribute__((always_inline)) {
     const Vec3& q = mesh.points[w];
-    const Vec3 e = q - p;
-    const double dw = (q - o).squaredNorm(), a = e.squaredNorm();
-    bool inside = a > 0 && dw < r * r;
-    double s = 1;
-    if (!inside && a > 0) {
-      const Vec3 u = p - o;
-      const double b = 2 * e.dot(u), cc = u.squaredNorm() - r * r, delta = b * b - 4 * a * cc;
-      if (delta >= 0) {
-        const double t = (-b + std::sqrt(delta)) / (2 * a);
-        if (t >= 1) inside = true;
-        else if (t >= 0) s = t < 1e-16 ? 0.01 : t;
-      }
-    }
-    if (inside) {
+    const double dw = (q - o).squaredNorm();
+    if (dw < r2 && q != mesh.points[v]) {
       k.stamp[w] = k.mark;
       k.stack.push_back(w);
       k.vertex.push_back(w);
       k.d1.push_back(dw);
       k.d2.push_back((match.nearest[w] - oc).squaredNorm());
     } else {
-      k.crossings.push_back({v, w, s});
-      k.next.push_back({v, w});
+      k.crossing.push_back({v, w});
     }
   };
+  std::size_t left = 0, left_end = 0;  // the crossings of the last scale
   for (std::size_t scale = 0; scale < radii.size(); ++scale) {
-    const double r = radii[scale];
-    k.next.clear();
+    const double r2 = radii[scale] * radii[scale];
     if (scale == 0) k.stack.assign(1, c);
-    for (const auto& e : k.pending)
-      if (k.stamp[e[1]] != k.mark) edge(e[0], e[1], r);  // an edge that left the smaller ball
+    for (std::size_t j = left; j < left_end; ++j) {
+      const auto e = k.crossing[j];  // an edge that left the smaller ball
+      if (k.stamp[e[1]] != k.mark) edge(e[0], e[1], r2);
+    }
     while (!k.stack.empty()) {
       const Index v = k.stack.back();
       k.stack.pop_back();
-      const Vec3 u = mesh.points[v] - o;
+      const Vec3& p = mesh.points[v];
+      const Vec3 u = p - o;
       for (Index w : adj.neighbours(v)) {
         if (k.stamp[w] == k.mark) continue;  // already a sample (and inside: its edges give none)
-        if (v != c && !((mesh.points[w] - mesh.points[v]).dot(u) > 0)) continue;  // leads back towards the centre
-        edge(v, w, r);
+        if (v != c && !((mesh.points[w] - p).dot(u) > 0)) continue;  // leads back towards the centre
+        edge(v, w, r2);
       }
     }
+    left = left_end, left_end = k.crossing.size();
     k.vertex_end.push_back(k.vertex.size());
-    k.crossing_end.push_back(k.crossings.size());
-    std::swap(k.pending, k.next);
+    k.crossing_end.push_back(k.crossing.size());
+  }
+}
+
+// Where each crossing leaves its ball: the root t of |p + t e - o| = r, as
+// MEPP2's clip of the statistics walk (sphere_clip_vector_msdm2): a zero edge,
+// a miss or a negative t leave the edge whole (1); a t below 1e-16 is 0.01.
+// Vectorised: the square roots and divisions of every crossing at once.
+void crossing_points(const Mesh& mesh, Index c, std::span<const double> radii, Walk& k) {
+  const std::size_t m = k.crossing.size();
+  k.qa.resize(m), k.qb.resize(m), k.qc.resize(m), k.s.resize(m);
+  const Vec3& o = mesh.points[c];
+  for (std::size_t i = 0, j = 0; i < radii.size(); ++i) {
+    const double r2 = radii[i] * radii[i];
+    for (; j < k.crossing_end[i]; ++j) {
+      const Vec3& p = mesh.points[k.crossing[j][0]];
+      const Vec3 e = mesh.points[k.crossing[j][1]] - p, u = p - o;
+      k.qa[j] = e.squaredNorm(), k.qb[j] = 2 * e.dot(u), k.qc[j] = u.squaredNorm() - r2;
+    }
+  }
+  const double *qa = k.qa.data(), *qb = k.qb.data(), *qc = k.qc.data();
+  double* s = k.s.data();
+#pragma omp simd
+  for (std::size_t j = 0; j < m; ++j) {
+    const double a = qa[j], b = qb[j], delta = b * b - 4 * a * qc[j];
+    const double t = (-b + std::sqrt(delta >= 0 ? delta : 0.0)) / (a != 0 ? 2 * a : 1.0);
+    const double clipped = t < 1e-16 ? 0.01 : (t < 1 ? t : 1.0);  // 1: the end lies on the sphere
+    s[j] = (a == 0 || delta < 0 || t < 0) ? 1.0 : clipped;
   }
 }
 
 }  // namespace
 
 void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const std::uint8_t> used,
-                      const std::vector<std::span<const double>>& curv, const Msdm2Match& match,
-                      const std::vector<std::span<const double>>& matched, std::span<const double> radii,
+                      std::span<const double> values, const Msdm2Match& match, std::span<const double> radii,
                       double structure_weight, std::vector<double>& local) {
   const std::size_t n = mesh.points.size();
-  const std::size_t scales = radii.size();
+  const std::size_t scales = radii.size(), stride = 2 * scales;
+  const double* val = values.data();
 #pragma omp parallel
   {
     Walk k;
@@ -168,46 +180,54 @@ void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const st
     for (std::size_t c = 0; c < n; ++c) {
       if (!used[c]) continue;
       walk_balls(mesh, adj, match, radii, static_cast<Index>(c), k);
+      crossing_points(mesh, static_cast<Index>(c), radii, k);
       const Vec3& o = mesh.points[c];
       const Vec3& oc = match.nearest[c];
-      double score = 0;
-      for (std::size_t i = 0; i < scales; ++i) {
+      // Every scale's samples side by side: the vertices of every ball up to
+      // it, then its own crossings; the squared distances times 1 / 2 sigma^2
+      // become the weights in one call.
+      std::size_t total = 0;
+      for (std::size_t i = 0; i < scales; ++i)
+        total += k.vertex_end[i] + k.crossing_end[i] - (i ? k.crossing_end[i - 1] : 0);
+      k.w1.resize(total), k.w2.resize(total), k.c1.resize(total), k.c2.resize(total);
+      for (std::size_t i = 0, at = 0; i < scales; ++i) {
         const double sigma = radii[i] / 2, g = 1 / (2 * sigma * sigma);
-        const std::span<const double> a = curv[i], b = matched[i];
-        // The samples: the vertices of every ball up to this one, then this ball's crossings.
-        const std::size_t nv = k.vertex_end[i], x0 = i ? k.crossing_end[i - 1] : 0, m = nv + k.crossing_end[i] - x0;
-        k.w1.resize(m), k.w2.resize(m), k.c1.resize(m), k.c2.resize(m);
-        for (std::size_t j = 0; j < nv; ++j) {
-          k.w1[j] = k.d1[j] * g;
-          k.w2[j] = k.d2[j] * g;
-          k.c1[j] = a[k.vertex[j]];
-          k.c2[j] = b[k.vertex[j]];
+        for (std::size_t j = 0; j < k.vertex_end[i]; ++j, ++at) {
+          const double* x = val + std::size_t(k.vertex[j]) * stride;
+          k.w1[at] = k.d1[j] * g, k.w2[at] = k.d2[j] * g;
+          k.c1[at] = x[i], k.c2[at] = x[scales + i];
         }
-        for (std::size_t j = nv; j < m; ++j) {
-          const Walk::Crossing& x = k.crossings[x0 + j - nv];
-          const Vec3 p1 = mesh.points[x.from] + x.s * (mesh.points[x.to] - mesh.points[x.from]);
-          const Vec3 p2 = match.nearest[x.from] + x.s * (match.nearest[x.to] - match.nearest[x.from]);
-          k.w1[j] = (p1 - o).squaredNorm() * g;
-          k.w2[j] = (p2 - oc).squaredNorm() * g;
-          k.c1[j] = (1 - x.s) * a[x.from] + x.s * a[x.to];
-          k.c2[j] = (1 - x.s) * b[x.from] + x.s * b[x.to];
+        for (std::size_t j = i ? k.crossing_end[i - 1] : 0; j < k.crossing_end[i]; ++j, ++at) {
+          const Index from = k.crossing[j][0], to = k.crossing[j][1];
+          const double s = k.s[j];
+          const Vec3 p1 = mesh.points[from] + s * (mesh.points[to] - mesh.points[from]);
+          const Vec3 p2 = match.nearest[from] + s * (match.nearest[to] - match.nearest[from]);
+          const double *x = val + std::size_t(from) * stride, *y = val + std::size_t(to) * stride;
+          k.w1[at] = (p1 - o).squaredNorm() * g, k.w2[at] = (p2 - oc).squaredNorm() * g;
+          k.c1[at] = (1 - s) * x[i] + s * y[i], k.c2[at] = (1 - s) * x[scales + i] + s * y[scales + i];
         }
-        exp_negative(k.w1.data(), m);
-        exp_negative(k.w2.data(), m);
+      }
+      exp_negative(k.w1.data(), total);
+      exp_negative(k.w2.data(), total);
+      double score = 0;
+      for (std::size_t i = 0, begin = 0; i < scales; ++i) {
+        const std::size_t end = begin + k.vertex_end[i] + k.crossing_end[i] - (i ? k.crossing_end[i - 1] : 0);
+        const double *w1 = k.w1.data(), *w2 = k.w2.data(), *c1 = k.c1.data(), *c2 = k.c2.data();
         // Gaussian-weighted means, spreads and covariance (MEPP2's compute_statistics).
         double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
-        for (std::size_t j = 0; j < m; ++j) {
-          sw1 += k.w1[j], sw2 += k.w2[j];
-          m1 += k.c1[j] * k.w1[j], m2 += k.c2[j] * k.w2[j];
+        for (std::size_t j = begin; j < end; ++j) {
+          sw1 += w1[j], sw2 += w2[j];
+          m1 += c1[j] * w1[j], m2 += c2[j] * w2[j];
         }
         m1 /= sw1, m2 /= sw2;
         double v1 = 0, v2 = 0, cov = 0;
-        for (std::size_t j = 0; j < m; ++j) {
-          const double d1 = k.c1[j] - m1, d2 = k.c2[j] - m2;
-          v1 += k.w1[j] * d1 * d1;
-          v2 += k.w2[j] * d2 * d2;
-          cov += k.w2[j] * d1 * d2;  // MEPP2: the second weights, over the first's sum
+        for (std::size_t j = begin; j < end; ++j) {
+          const double d1 = c1[j] - m1, d2 = c2[j] - m2;
+          v1 += w1[j] * d1 * d1;
+          v2 += w2[j] * d2 * d2;
+          cov += w2[j] * d1 * d2;  // MEPP2: the second weights, over the first's sum
         }
+        begin = end;
         const double s1 = std::sqrt(v1 / sw1), s2 = std::sqrt(v2 / sw2);
         const double s12 = std::sqrt((v1 / sw1) * (v2 / sw2));  // s1 s2, exactly cov for identical samples
         cov /= sw1;
