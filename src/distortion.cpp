@@ -9,24 +9,13 @@
 #include "tpdm/compare.hpp"
 #include "tpdm/curvature_tensor.hpp"
 #include "tpdm/roughness.hpp"
+#include "counter_random.hpp"
 #include "scaling.hpp"
 
 namespace tpdm {
 
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
-
 double uniform01(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
-  const std::uint64_t h = splitmix64(splitmix64(splitmix64(seed) ^ stream) ^ index);
-  return static_cast<double>(h >> 11) * 0x1.0p-53;
+  return detail::uniform01_hashed(detail::splitmix64(seed), stream, index);
 }
 
 std::vector<double> vertex_roughness(const Mesh& mesh, double radius_ratio, int smoothing) {

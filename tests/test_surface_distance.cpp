@@ -8,6 +8,7 @@
 #include "tpdm/error.hpp"
 #include "tpdm/evaluation.hpp"
 #include "tpdm/io.hpp"
+#include "tpdm/parallel.hpp"
 #include "tpdm/psychometric.hpp"
 #include "tpdm/surface_distance.hpp"
 #include "tpdm/validation.hpp"
@@ -76,4 +77,53 @@ TEST(SurfaceDistance, AgreesWithBruteForce) {
   EXPECT_EQ(d.hausdorff, std::max(d.ab.hausdorff, d.ba.hausdorff));
   // Reproducible for a seed.
   EXPECT_EQ(surface_distance(a, b, so).ab.rms, d.ab.rms);
+}
+
+// The distances without held samples (each triangle's points searched
+// together, bounded by the matches nearby) are those of the samples of
+// sample_surface searched one by one, with and without shared connectivity.
+TEST(SurfaceDistance, TheSameAsEverySampleSearchedAlone) {
+  const Mesh a = test::torus(2.0, 0.7, 30, 14);
+  NoiseOptions noise;
+  noise.amplitude = 0.02;
+  const Mesh shared = add_noise(a, noise), other = add_noise(test::torus(2.0, 0.7, 21, 11, 0.3), noise);
+  for (const Mesh* b : {&shared, &other})
+    for (int k : {0, 1, 4}) {
+      SamplingOptions so;
+      so.samples_per_face = k;
+      so.seed = 7;
+      const SurfaceDistance d = surface_distance(a, *b, so);
+      const SurfaceIndex ia(a), ib(*b);
+      const OneSidedDistance ab = one_sided_distance(sample_surface(a, so), ib);
+      const OneSidedDistance ba = one_sided_distance(sample_surface(*b, so), ia);
+      EXPECT_EQ(d.ab.hausdorff, ab.hausdorff) << k;  // the same exact distances: the same maximum
+      EXPECT_EQ(d.ba.hausdorff, ba.hausdorff) << k;
+      EXPECT_NEAR(d.ab.rms, ab.rms, 1e-12 * ab.rms) << k;  // summed in another order
+      EXPECT_NEAR(d.ba.rms, ba.rms, 1e-12 * ba.rms) << k;
+      EXPECT_NEAR(d.ab.mean, ab.mean, 1e-12 * ab.mean) << k;
+      EXPECT_EQ(d.ab.samples, ab.samples);
+      EXPECT_NEAR(d.ab.weight, ab.weight, 1e-12 * ab.weight);
+    }
+}
+
+TEST(SurfaceDistance, SameBitsForAnyThreadCount) {
+  const Mesh a = test::torus(2.0, 0.7, 60, 25);
+  NoiseOptions noise;
+  noise.amplitude = 0.01;
+  const Mesh b = add_noise(a, noise), c = test::torus(2.0, 0.7, 41, 19, 0.2);
+  for (const Mesh* other : {&b, &c}) {
+    std::vector<SurfaceDistance> runs;
+    for (int threads : {1, 2, 3}) {
+      set_thread_count(threads);
+      runs.push_back(surface_distance(a, *other));
+    }
+    set_thread_count(0);
+    for (const SurfaceDistance& r : runs) {
+      EXPECT_EQ(r.ab.rms, runs[0].ab.rms);
+      EXPECT_EQ(r.ba.rms, runs[0].ba.rms);
+      EXPECT_EQ(r.ab.mean, runs[0].ab.mean);
+      EXPECT_EQ(r.hausdorff, runs[0].hausdorff);
+      EXPECT_EQ(r.rms, runs[0].rms);
+    }
+  }
 }

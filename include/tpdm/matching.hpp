@@ -55,6 +55,11 @@ class SurfaceIndex {
   SurfacePoint closest(const Vec3& p, double max_distance = std::numeric_limits<double>::infinity(),
                        Index prefer = kNoVertex) const;
 
+  // Every triangle that may come within `radius` of p (a superset: those
+  // whose bounding box does, and the triangles paired with them), appended
+  // to `out` after clearing it; all of them for an infinite radius.
+  void triangles_near(const Vec3& p, double radius, std::vector<Index>& out) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

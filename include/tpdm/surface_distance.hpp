@@ -33,6 +33,7 @@ struct OneSidedDistance {
   double hausdorff = 0;  // max over the samples of the distance to the other surface
   double rms = 0;        // sqrt of the weighted mean of the squared distances
   double mean = 0;       // weighted mean distance
+  double weight = 0;     // the samples' total weight (the area sampled)
   std::size_t samples = 0;
 };
 
