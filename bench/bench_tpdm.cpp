@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -49,10 +50,11 @@ double min_timed(int n, F&& f) {
   return best;
 }
 
-// Runs `tpdm_bench --child-compare REF DIST MAP` (compare_files in a fresh
+// Runs `tpdm_bench --child-compare REF DIST MAP RATIO` (compare_files in a fresh
 // process, as `tpdm compare` runs: its own memory, no thread pool inherited
 // through fork); returns its JSON and its peak resident memory.
-json in_child(const std::string& ref_path, const std::string& dist_path, const std::string& map_path) {
+json in_child(const std::string& ref_path, const std::string& dist_path, const std::string& map_path,
+              double radius_ratio = 0) {
   int fd[2];
   if (pipe(fd) != 0) return {{"error", "pipe"}};
   posix_spawn_file_actions_t actions;
@@ -60,8 +62,10 @@ json in_child(const std::string& ref_path, const std::string& dist_path, const s
   posix_spawn_file_actions_adddup2(&actions, fd[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, fd[0]);
   std::string self = "/proc/self/exe", mode = "--child-compare";
+  std::string ratio = std::to_string(radius_ratio);
   std::vector<char*> args = {self.data(), mode.data(), const_cast<char*>(ref_path.c_str()),
-                             const_cast<char*>(dist_path.c_str()), const_cast<char*>(map_path.c_str()), nullptr};
+                             const_cast<char*>(dist_path.c_str()), const_cast<char*>(map_path.c_str()), ratio.data(),
+                             nullptr};
   pid_t pid = 0;
   const int err = posix_spawn(&pid, self.c_str(), &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -91,7 +95,8 @@ json stages(const StageSeconds& s) {
 }
 
 // End to end from files, as `tpdm compare REF DIST --map MAP` does it.
-json compare_files(const std::string& ref_path, const std::string& dist_path, const std::string& map_path) {
+json compare_files(const std::string& ref_path, const std::string& dist_path, const std::string& map_path,
+                   double radius_ratio = 0) {
   json j;
   const auto start = Clock::now();
   Mesh ref, dist;
@@ -101,7 +106,9 @@ json compare_files(const std::string& ref_path, const std::string& dist_path, co
     dist = std::move(pair.second);
   });
   CompareResult r;
-  j["compare"] = timed([&] { r = compare(ref, dist); });
+  CompareOptions o;
+  if (radius_ratio > 0) o.radius_ratio = radius_ratio;
+  j["compare"] = timed([&] { r = compare(ref, dist, o); });
   j["write_map"] = timed([&] { write_distance_map(ref, r.ltpdm, 0, r.ltpdm_max, map_path); });
   j["end_to_end"] = since(start);
   j["stages"] = stages(r.seconds);
@@ -149,10 +156,10 @@ std::vector<std::size_t> parse_sizes(const std::string& s) {
 
 int main(int argc, char** argv) {
   restart_with_huge_pages(argv);  // as the tpdm command does
-  if (argc == 5 && std::string(argv[1]) == "--child-compare") {
+  if (argc == 6 && std::string(argv[1]) == "--child-compare") {
     std::string out;
     try {
-      out = compare_files(argv[2], argv[3], argv[4]).dump();
+      out = compare_files(argv[2], argv[3], argv[4], std::atof(argv[5])).dump();
     } catch (const std::exception& e) {
       out = json{{"error", e.what()}}.dump();
     }
@@ -164,6 +171,9 @@ int main(int argc, char** argv) {
   std::size_t sweep_size = 1000000, retri_max = 1000000;
   std::string scaling_arg = "100k,4M";
   bool sweep = true, scaling = true, threads_check = true, render = true, hubs = true, other_metrics = true;
+  bool distances = true, many_pairs = true, largest = false;
+  std::string distance_arg = "250k,1M", prepared_arg = "50k,1M";
+  std::size_t largest_size = 10000000;
   std::size_t metrics_size = 1000000;
   std::size_t hub_size = 200000;
   int repeats = 3;
@@ -183,7 +193,13 @@ int main(int argc, char** argv) {
     else if (a == "--no-hubs") hubs = false;
     else if (a == "--no-metrics") other_metrics = false;
     else if (a == "--metrics-size") metrics_size = parse_sizes(next()).at(0);
-    else if (a == "--only-metrics") sizes_arg.clear(), sweep = scaling = threads_check = render = hubs = false;
+    else if (a == "--only-metrics") sizes_arg.clear(), sweep = scaling = threads_check = render = hubs = distances = many_pairs = false;
+    else if (a == "--no-distances") distances = false;
+    else if (a == "--distance-sizes") distance_arg = next();
+    else if (a == "--no-prepared") many_pairs = false;
+    else if (a == "--prepared-sizes") prepared_arg = next();
+    else if (a == "--largest") largest = true, largest_size = parse_sizes(next()).at(0);
+    else if (a == "--only-speed2") sizes_arg.clear(), sweep = scaling = threads_check = render = hubs = other_metrics = false;
     else if (a == "--hub-size") hub_size = parse_sizes(next()).at(0);
     else if (a == "--only-render-hubs") sizes_arg.clear(), sweep = scaling = threads_check = false;
     else if (a == "--repeats") repeats = std::max(1, std::atoi(next().c_str()));
@@ -193,7 +209,11 @@ int main(int argc, char** argv) {
                   "                  [--scaling-sizes 100k,4M] [--no-sweep] [--no-scaling] [--no-threads]\n"
                   "                  [--repeats 3] (curvature timings of the sweep, scaling and thread check: min of N)\n"
                   "                  [--no-render] [--no-hubs] [--hub-size 200k] [--only-render-hubs]\n"
-                  "                  [--no-metrics] [--metrics-size 1M] [--only-metrics] (MSDM2 and FMPD)\n");
+                  "                  [--no-metrics] [--metrics-size 1M] [--only-metrics] (MSDM2 and FMPD)\n"
+                  "                  [--no-distances] [--distance-sizes 250k,1M] (Hausdorff and RMS against TPDM)\n"
+                  "                  [--no-prepared] [--prepared-sizes 50k,1M] (per pair with a prepared reference)\n"
+                  "                  [--largest 10M] (a pair of that size at the 1M pair's ball population)\n"
+                  "                  [--only-speed2] (sections 8 to 10 alone)\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -402,6 +422,130 @@ int main(int argc, char** argv) {
                                {"fmpd_seconds", fmpd_s},
                                {"msdm2", one.msdm2}, {"msdm2_one_direction_seconds", one_s},
                                {"msdm2_both_directions_seconds", both_s}};
+  }
+
+
+  // 8. Hausdorff and RMS (issue 17): 10 samples per face, both sides, against
+  // TPDM's compare of the same pair (in memory, alternately, the fastest of
+  // `repeats`), and their speed-up from 1 thread.
+  if (distances) {
+    std::printf("\nHausdorff and RMS, 10 samples per face both sides, against TPDM (fastest of %d, alternately)\n"
+                "%10s %10s %10s %8s %12s %10s %9s\n",
+                repeats, "vertices", "tpdm_s", "hd_rms_s", "ratio", "1_thread_s", "speed-up", "same");
+    json rows = json::array();
+    for (std::size_t n : parse_sizes(distance_arg)) {
+      const Mesh ref = bench::bumpy_torus_of_size(n);
+      NoiseOptions noise;
+      noise.amplitude = 0.0002;
+      const Mesh dist = add_noise(ref, noise);
+      double t = std::numeric_limits<double>::infinity(), d = t, one = t;
+      SurfaceDistance sd, sd1;
+      for (int k = 0; k < repeats; ++k) {
+        t = std::min(t, timed([&] { compare(ref, dist); }));
+        d = std::min(d, timed([&] { sd = surface_distance(ref, dist); }));
+      }
+      set_thread_count(1);
+      one = timed([&] { sd1 = surface_distance(ref, dist); });
+      set_thread_count(threads);
+      const bool same = sd.rms == sd1.rms && sd.hausdorff == sd1.hausdorff;
+      std::printf("%10zu %10.3f %10.3f %8.2f %12.3f %9.2fx %9s\n", ref.points.size(), t, d, d / t, one, one / d,
+                  same ? "bitwise" : "DIFFERS");
+      rows.push_back({{"vertices", ref.points.size()}, {"tpdm_seconds", t}, {"distances_seconds", d},
+                      {"ratio", d / t}, {"one_thread_seconds", one}, {"speed_up", one / d}, {"identical", same},
+                      {"samples_each_way", sd.ab.samples}, {"hausdorff", sd.hausdorff}, {"rms", sd.rms}});
+    }
+    report["distances"] = rows;
+  }
+
+  // 9. Many pairs (issue 17): a pair's cost with the reference prepared once
+  // (PreparedReference, as eval and batch do) against a one-off compare; and
+  // the command's start-up on a 10k pair (the restart for huge pages).
+  if (many_pairs) {
+    std::printf("\nper pair, prepared reference against one-off compare (fastest of %d)\n%10s %12s %12s %12s %8s\n",
+                repeats, "vertices", "prepare_s", "per_pair_s", "one_off_s", "saved");
+    json rows = json::array();
+    for (std::size_t n : parse_sizes(prepared_arg)) {
+      const Mesh ref = bench::bumpy_torus_of_size(n);
+      NoiseOptions noise;
+      noise.amplitude = 0.0002;
+      const Mesh dist = add_noise(ref, noise);
+      double prep = std::numeric_limits<double>::infinity(), pair = prep, once = prep;
+      for (int k = 0; k < repeats; ++k) {
+        std::unique_ptr<PreparedReference> p;
+        prep = std::min(prep, timed([&] { p = std::make_unique<PreparedReference>(ref); }));
+        pair = std::min(pair, timed([&] { compare(*p, dist); }));
+        once = std::min(once, timed([&] { compare(ref, dist); }));
+      }
+      std::printf("%10zu %12.3f %12.3f %12.3f %7.0f%%\n", ref.points.size(), prep, pair, once,
+                  100 * (1 - pair / once));
+      rows.push_back({{"vertices", ref.points.size()}, {"prepare_seconds", prep}, {"per_pair_seconds", pair},
+                      {"one_off_seconds", once}});
+    }
+    report["prepared"] = rows;
+    // Start-up: `tpdm compare` on a 10k pair as a process, with and without
+    // the restart, against the comparison itself.
+    const std::string tpdm = (std::filesystem::canonical("/proc/self/exe").parent_path().parent_path() / "tpdm").string();
+    if (std::filesystem::exists(tpdm)) {
+      const Mesh ref = bench::bumpy_torus_of_size(10000);
+      NoiseOptions noise;
+      noise.amplitude = 0.0002;
+      const std::string a = dir + "/small_ref.ply", b = dir + "/small_dist.ply";
+      write_mesh(ref, a);
+      write_mesh(add_noise(ref, noise), b);
+      auto run = [&](const std::string& command) {
+        double best = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 5; ++k) best = std::min(best, timed([&] { (void)!std::system(command.c_str()); }));
+        return best;
+      };
+      const std::string args = " compare " + a + " " + b + " > /dev/null 2>&1";
+      const double with_restart = run(tpdm + args), without = run("TPDM_NO_HUGE_PAGES=1 " + tpdm + args);
+      const double version = run(tpdm + " --version > /dev/null 2>&1");
+      double inside = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 5; ++k)
+        inside = std::min(inside, timed([&] { compare(read_mesh(a), read_mesh(b)); }));
+      std::printf("\nstart-up, 10k pair (fastest of 5): `tpdm compare` %.3f s (without the restart %.3f s), "
+                  "`tpdm --version` %.3f s, the reading and comparison alone %.3f s\n",
+                  with_restart, without, version, inside);
+      report["start_up"] = {{"compare_seconds", with_restart}, {"compare_without_restart_seconds", without},
+                            {"version_seconds", version}, {"in_process_seconds", inside}};
+    }
+  }
+
+  // 10. The largest pair (issue 17): end to end in a child process at the
+  // 1M pair's ball population, against the 1M pair: time per vertex, peak memory.
+  if (largest) {
+    std::printf("\nlargest pair, end to end from PLY files, ball population of the 1M pair\n%10s %8s %10s %10s %12s %9s\n",
+                "vertices", "ball", "ratio", "total_s", "us/vertex", "peak_MB");
+    json rows = json::array();
+    double ratio_1m = 0;
+    for (std::size_t n : {std::size_t{1000000}, largest_size}) {
+      double ratio = 0.005;
+      std::size_t nv = 0;
+      {
+        const Mesh ref = bench::bumpy_torus_of_size(n);
+        NoiseOptions noise;
+        noise.amplitude = 0.0002;
+        write_mesh(ref, dir + "/large_ref.ply");
+        write_mesh(add_noise(ref, noise), dir + "/large_dist.ply");
+        nv = ref.points.size();
+        // The same radius in vertices: the ratio shrinks as 1 / sqrt(n).
+        ratio = ratio_1m > 0 ? ratio_1m * std::sqrt(1e6 / static_cast<double>(nv)) : 0.005;
+      }
+      if (ratio_1m == 0) ratio_1m = 0.005;
+      const json j = in_child(dir + "/large_ref.ply", dir + "/large_dist.ply", dir + "/large_map.ply", ratio);
+      if (j.contains("error")) {
+        std::printf("%10zu error: %s\n", nv, j["error"].get<std::string>().c_str());
+        continue;
+      }
+      const double total = j["end_to_end"];
+      std::printf("%10zu %8.1f %10.5f %10.3f %12.3f %9.0f\n", nv, j["mean_ball_vertices"].get<double>(), ratio, total,
+                  1e6 * total / static_cast<double>(nv), j["peak_memory_mb"].get<double>());
+      rows.push_back({{"vertices", nv}, {"radius_ratio", ratio}, {"result", j}});
+    }
+    std::filesystem::remove(dir + "/large_ref.ply");
+    std::filesystem::remove(dir + "/large_dist.ply");
+    std::filesystem::remove(dir + "/large_map.ply");
+    report["largest"] = rows;
   }
 
   if (!json_path.empty()) {
