@@ -233,6 +233,8 @@ void add_msdm2_fmpd_options(CLI::App* cmd, Msdm2Options& m, FmpdOptions& f) {
       ->check(finite_range(0, 100))->capture_default_str();
   cmd->add_option("--msdm2-pooling", m.pooling_exponent, "MSDM2: exponent of the pooling, [1, 100]")
       ->check(finite_range(1, 100))->capture_default_str();
+  cmd->add_flag_callback("--msdm2-one-direction", [&m] { m.both_directions = false; },
+                         "MSDM2: MEPP2's direction alone (the distorted mesh's vertices), in half the time; no reverse or mean");
   cmd->add_flag("--msdm2-barycentric", m.barycentric,
                 "MSDM2: interpolate at the closest point by its barycentric coordinates (MEPP2 weights by the unprojected vertex)");
   cmd->add_option("--fmpd-exponent", f.exponent, "FMPD: a of the power model, (0, 1]")->check(finite_range(1e-9, 1))->capture_default_str();

@@ -74,7 +74,10 @@ Frames parse_frames(const std::string& text) {
 // The value the map colours, per reference vertex.
 const std::vector<double>& map_values(const PairResult& r, const std::string& metric, const std::vector<double>& distances) {
   if (metric == "hausdorff") return r.tpdm ? r.tpdm->distance : distances;
-  if (metric == "msdm2") return r.msdm2->local_reverse;
+  if (metric == "msdm2") {
+    if (r.msdm2->local_reverse.empty()) throw Error(ErrorCode::usage, "--map-metric msdm2 needs both MSDM2 directions");
+    return r.msdm2->local_reverse;
+  }
   if (metric == "fmpd") return r.fmpd->local_reference;
   return r.tpdm->ltpdm;
 }
@@ -143,7 +146,9 @@ void print_summary(const PairResult& r, const CompareArgs& a, const std::map<std
     if (c.misprojected) std::printf("repaired %zu vertices that project onto another component\n", c.misprojected);
     if (o.weld) std::printf("welded  %zu + %zu coincident vertices\n", c.welded_reference, c.welded_distorted);
   }
-  if (r.msdm2)
+  if (r.msdm2 && std::isnan(r.msdm2->reverse))
+    std::printf("MSDM2   %.6g   (distorted onto reference, as MEPP2)\n", r.msdm2->msdm2);
+  else if (r.msdm2)
     std::printf("MSDM2   %.6g   (distorted onto reference, as MEPP2; reverse %.6g, mean %.6g)\n", r.msdm2->msdm2,
                 r.msdm2->reverse, r.msdm2->symmetric);
   if (r.fmpd)
@@ -256,6 +261,9 @@ void CompareCommand::check_combinations() {
   for (const char* m : {"msdm2", "fmpd"})
     if (pictures && a_.map_metric == m && !wants(metrics_, parse_metrics(m)[0]))
       usage_error(std::string("--map-metric ") + m + " needs " + m + " in --metrics");
+  if (pictures && a_.map_metric == "msdm2" && !a_.msdm2.both_directions)
+    usage_error("--map-metric msdm2 (the reference's vertices matched onto the distorted mesh) needs both directions: "
+                "drop --msdm2-one-direction");
   if (a_.map_metric_given && !pictures) warn(ctx_, "--map-metric is ignored without --map, --png or --report");
   if (a_.png.empty() && (a_.picture.title_given || !a_.picture.size.empty() || a_.picture.view != "iso"))
     warn(ctx_, "--view, --size and --title are ignored without --png");

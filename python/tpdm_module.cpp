@@ -119,7 +119,7 @@ PairOptions options_from(const py::dict& kw, bool& details_asked) {
       "roughness_high", "minkowski_p", "score_a", "score_b", "local_percentile", "axis_aligned_box",
       "no_border_compensation", "no_component_fix", "weld", "metrics", "samples_per_face", "seed", "threads",
       "per_vertex", "format", "stream_limit", "msdm2_scales", "msdm2_radius", "msdm2_radius_step",
-      "msdm2_neighbourhood", "msdm2_structure_weight", "msdm2_pooling", "msdm2_barycentric", "fmpd_exponent",
+      "msdm2_neighbourhood", "msdm2_structure_weight", "msdm2_pooling", "msdm2_barycentric", "msdm2_both_directions", "fmpd_exponent",
       "fmpd_slope", "fmpd_floor", "fmpd_ceiling", "fmpd_ceiling_factor", "fmpd_scale"};
   for (const auto& [key_obj, value] : kw) {
     const std::string key = py::cast<std::string>(key_obj);
@@ -147,6 +147,7 @@ PairOptions options_from(const py::dict& kw, bool& details_asked) {
     else if (key == "msdm2_structure_weight") o.msdm2.structure_weight = py::cast<double>(value);
     else if (key == "msdm2_pooling") o.msdm2.pooling_exponent = py::cast<double>(value);
     else if (key == "msdm2_barycentric") o.msdm2.barycentric = py::cast<bool>(value);
+    else if (key == "msdm2_both_directions") o.msdm2.both_directions = py::cast<bool>(value);
     else if (key == "fmpd_exponent") o.fmpd.exponent = py::cast<double>(value);
     else if (key == "fmpd_slope") o.fmpd.slope = py::cast<double>(value);
     else if (key == "fmpd_floor") o.fmpd.floor = py::cast<double>(value);
@@ -350,15 +351,20 @@ PYBIND11_MODULE(_tpdm, m) {
         return array_of(*a);
       })
       .def_property_readonly("msdm2", [](const Record& r) { return r.result.msdm2 ? py::cast(r.result.msdm2->msdm2) : py::none(); })
-      .def_property_readonly("msdm2_reverse", [](const Record& r) { return r.result.msdm2 ? py::cast(r.result.msdm2->reverse) : py::none(); })
-      .def_property_readonly("msdm2_symmetric", [](const Record& r) { return r.result.msdm2 ? py::cast(r.result.msdm2->symmetric) : py::none(); })
+      .def_property_readonly("msdm2_reverse", [](const Record& r) {
+        return r.result.msdm2 && !std::isnan(r.result.msdm2->reverse) ? py::cast(r.result.msdm2->reverse) : py::none();
+      })
+      .def_property_readonly("msdm2_symmetric", [](const Record& r) {
+        return r.result.msdm2 && !std::isnan(r.result.msdm2->symmetric) ? py::cast(r.result.msdm2->symmetric) : py::none();
+      })
       .def_property_readonly("fmpd", [](const Record& r) { return r.result.fmpd ? py::cast(r.result.fmpd->fmpd) : py::none(); })
       .def_property_readonly("fmpd_unclamped", [](const Record& r) { return r.result.fmpd ? py::cast(r.result.fmpd->unclamped) : py::none(); })
       .def("metric_per_vertex", [](const Record& r, const std::string& what) -> py::object {
         // MSDM2 per distorted vertex (MEPP2's map) and per reference vertex; FMPD's local roughness of each mesh.
         const std::vector<double>* a = nullptr;
         if (r.result.msdm2 && what == "msdm2") a = &r.result.msdm2->local;
-        if (r.result.msdm2 && what == "msdm2_reverse") a = &r.result.msdm2->local_reverse;
+        if (r.result.msdm2 && what == "msdm2_reverse" && !std::isnan(r.result.msdm2->reverse))
+          a = &r.result.msdm2->local_reverse;
         if (r.result.fmpd && what == "roughness_reference") a = &r.result.fmpd->local_reference;
         if (r.result.fmpd && what == "roughness_distorted") a = &r.result.fmpd->local_distorted;
         return a ? py::object(array_of(*a)) : py::object(py::none());

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "msdm2_stages.hpp"
@@ -106,12 +107,17 @@ Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Optio
   validate(o);
   check_meshes(reference, distorted);
   Prepared r(reference), d(distorted);
-  Msdm2Direction forward = direction(d, r, o), back = direction(r, d, o);
+  Msdm2Direction forward = direction(d, r, o);
   Msdm2Result out;
   out.msdm2 = forward.msdm2;
+  out.local = std::move(forward.local);
+  if (!o.both_directions) {
+    out.reverse = out.symmetric = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
+  Msdm2Direction back = direction(r, d, o);
   out.reverse = back.msdm2;
   out.symmetric = (forward.msdm2 + back.msdm2) / 2;
-  out.local = std::move(forward.local);
   out.local_reverse = std::move(back.local);
   return out;
 }

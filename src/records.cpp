@@ -48,7 +48,8 @@ json options_json(const PairOptions& p) {
           {"msdm2", {{"scales", p.msdm2.scales}, {"radius_first", p.msdm2.radius_first},
                      {"radius_step", p.msdm2.radius_step}, {"neighbourhood_factor", p.msdm2.neighbourhood_factor},
                      {"structure_weight", p.msdm2.structure_weight}, {"pooling_exponent", p.msdm2.pooling_exponent},
-                     {"barycentric", p.msdm2.barycentric}}},
+                     {"barycentric", p.msdm2.barycentric},
+                     {"both_directions", p.msdm2.both_directions}}},
           {"fmpd", {{"cot_min", p.fmpd.cot_min}, {"cot_max", p.fmpd.cot_max}, {"exponent", p.fmpd.exponent},
                     {"slope", p.fmpd.slope}, {"floor", p.fmpd.floor}, {"ceiling", p.fmpd.ceiling},
                     {"ceiling_factor", p.fmpd.ceiling_factor}, {"scale", p.fmpd.scale}}}};
@@ -102,8 +103,9 @@ json row_values(const PairResult& r, const std::vector<MetricKind>& metrics) {
   if (wants(metrics, MetricKind::msdm2)) {
     const bool have = ok && r.msdm2;
     v["msdm2"] = have ? json(r.msdm2->msdm2) : json(nullptr);
-    v["msdm2_reverse"] = have ? json(r.msdm2->reverse) : json(nullptr);
-    v["msdm2_symmetric"] = have ? json(r.msdm2->symmetric) : json(nullptr);
+    // Null also when only MEPP2's direction was computed (NaN).
+    v["msdm2_reverse"] = have && !std::isnan(r.msdm2->reverse) ? json(r.msdm2->reverse) : json(nullptr);
+    v["msdm2_symmetric"] = have && !std::isnan(r.msdm2->symmetric) ? json(r.msdm2->symmetric) : json(nullptr);
   }
   if (wants(metrics, MetricKind::fmpd)) {
     const bool have = ok && r.fmpd;
@@ -169,7 +171,8 @@ std::string compare_json(const PairResult& r, const PairOptions& o, int threads,
   if (r.distances) j["distances"] = distance_json(*r.distances);
   if (r.msdm2)
     j["msdm2"] = {{"msdm2", r.msdm2->msdm2}, {"distorted_to_reference", r.msdm2->msdm2},
-                  {"reference_to_distorted", r.msdm2->reverse}, {"symmetric", r.msdm2->symmetric}};
+                  {"reference_to_distorted", std::isnan(r.msdm2->reverse) ? json(nullptr) : json(r.msdm2->reverse)},
+                  {"symmetric", std::isnan(r.msdm2->symmetric) ? json(nullptr) : json(r.msdm2->symmetric)}};
   if (r.fmpd)
     j["fmpd"] = {{"fmpd", r.fmpd->fmpd},
                  {"unclamped", r.fmpd->unclamped},

@@ -290,6 +290,18 @@ TEST(CompareCommand, Msdm2AndFmpdInTheJsonTheRowsAndEval) {
     EXPECT_EQ(read_mesh(dir.file("m.ply")).points.size(), 8857u);
   }
   EXPECT_EQ(run_tpdm({"compare", kBimba, deformed, "--metrics", "tpdm", "--map-metric", "msdm2", "--map", dir.file("x.ply")}, dir).code, 2);
+  // MEPP2's direction alone: the same value, no reverse (null), and no reference-side map.
+  const Outcome one = run_tpdm({"compare", kBimba, deformed, "--metrics", "msdm2", "--msdm2-one-direction", "--json"}, dir);
+  ASSERT_EQ(one.code, 0) << one.err;
+  const json o = json::parse(one.out);
+  EXPECT_EQ(o["msdm2"]["msdm2"], j["msdm2"]["msdm2"]);
+  EXPECT_TRUE(o["msdm2"]["reference_to_distorted"].is_null());
+  EXPECT_TRUE(o["msdm2"]["symmetric"].is_null());
+  EXPECT_EQ(o["options"]["msdm2"]["both_directions"], false);
+  const Outcome bad = run_tpdm({"compare", kBimba, deformed, "--metrics", "msdm2", "--msdm2-one-direction", "--map-metric",
+                                "msdm2", "--map", dir.file("y.ply")}, dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--msdm2-one-direction"), std::string::npos) << bad.err;
   EXPECT_EQ(run_tpdm({"compare", kBimba, deformed, "--metrics", "msdm2", "--msdm2-scales", "0"}, dir).code, 2);
   // eval: a column per metric.
   std::string manifest = "model,reference,distorted,mos\n";

@@ -4,6 +4,8 @@
 // for any thread count.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "surfaces.hpp"
 #include "tpdm/distortion.hpp"
 #include "tpdm/error.hpp"
@@ -89,6 +91,19 @@ TEST(Msdm2, SameBitsForAnyThreadCount) {
   EXPECT_EQ(one.msdm2, two.msdm2);
   EXPECT_EQ(one.local, two.local);
   EXPECT_EQ(one.local_reverse, two.local_reverse);
+}
+
+TEST(Msdm2, OneDirectionIsMepp2sValueAlone) {
+  const Mesh ref = torus(1.0, 0.4, 60, 30), dist = noisy(ref, 0.004);
+  Msdm2Options one;
+  one.both_directions = false;
+  const Msdm2Result both = msdm2(ref, dist), alone = msdm2(ref, dist, one);
+  EXPECT_EQ(alone.msdm2, both.msdm2);  // the same bits: the same direction
+  EXPECT_EQ(alone.local, both.local);
+  EXPECT_TRUE(std::isnan(alone.reverse));
+  EXPECT_TRUE(std::isnan(alone.symmetric));
+  EXPECT_TRUE(alone.local_reverse.empty());
+  EXPECT_FALSE(std::isnan(both.reverse));
 }
 
 TEST(Msdm2, BarycentricOptionMovesTheValueLittle) {

@@ -24,6 +24,9 @@ struct Msdm2Options {
   // of the triangles that its sides make with the unprojected vertex; true
   // uses the closest point's barycentric coordinates instead.
   bool barycentric = false;
+  // false: MEPP2's direction alone, in half the time (Msdm2Result's reverse
+  // and symmetric are then NaN, local_reverse empty).
+  bool both_directions = true;
 };
 
 // Throws tpdm::Error (usage) naming an option out of its range.
@@ -46,8 +49,9 @@ struct Msdm2Result {
   std::vector<double> local_reverse;  // per reference vertex
 };
 
-// Both directions (each mesh's curvature computed once per scale when the two
-// boxes have the same largest side). Parallel; the same for any thread count.
+// Both directions, or MEPP2's alone (options.both_directions); each mesh's
+// curvatures are computed once when the two boxes have the same largest
+// side. Parallel; the same for any thread count.
 Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Options& options = {});
 
 }  // namespace tpdm

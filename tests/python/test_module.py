@@ -240,6 +240,9 @@ def test_msdm2_and_fmpd_are_the_commands_with_their_maps():
     # Their options are keywords too, checked.
     fewer = tpdm.compare(str(BIMBA), str(deformed), metrics="msdm2", msdm2_scales=1)
     assert fewer.msdm2 != r.msdm2
+    alone = tpdm.compare(str(BIMBA), str(deformed), metrics="msdm2", msdm2_both_directions=False)
+    assert alone.msdm2 == r.msdm2 and alone.msdm2_reverse is None and alone.msdm2_symmetric is None
+    assert alone.msdm2_local_reverse is None
     with pytest.raises(tpdm.UsageError):
         tpdm.compare(str(BIMBA), str(deformed), metrics="fmpd", fmpd_exponent=0.0)
     with pytest.raises(TypeError, match="msdm2_scales"):
