@@ -59,6 +59,9 @@ __attribute__((always_inline)) inline void exp_negative_array(double* x, std::si
   }
 }
 
+// Not TPDM_CLONES (clones.hpp): a clone compiles the same code for each
+// target, and four-lane vectors in the baseline clone cost twice two-lane
+// ones; so two functions, chosen once at start-up.
 #if defined(__x86_64__) && defined(__GNUC__)
 __attribute__((target("avx2"))) void exp_negative_avx2(double* x, std::size_t n) {
   exp_negative_array<Double4, Int4>(x, n);
