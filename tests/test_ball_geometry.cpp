@@ -14,26 +14,6 @@ using tpdm::test::hemisphere;
 using tpdm::test::icosphere;
 using tpdm::test::torus;
 
-namespace {
-
-constexpr double kTolerance = 0.03;
-
-double rel(double value, double expected) { return std::abs(value - expected) / std::abs(expected); }
-
-struct Estimate {
-  Adjacency adj;
-  CurvatureField field;
-};
-
-Estimate estimate(const Mesh& m, double radius) {
-  Estimate e{build_adjacency(m), {}};
-  EXPECT_EQ(count_edges(e.adj).inconsistent, 0u) << "test surface badly oriented";
-  e.field = curvature_tensors(m, e.adj, radius);
-  return e;
-}
-
-}  // namespace
-
 TEST(BallGeometry, TriangleBallAreaIsExact) {
   const Vec3 a(0, 0, 0), b(2, 0, 0), c(0, 2, 0);
   // Ball inside the triangle's corner: a quarter disk.

@@ -14,26 +14,6 @@ using tpdm::test::hemisphere;
 using tpdm::test::icosphere;
 using tpdm::test::torus;
 
-namespace {
-
-constexpr double kTolerance = 0.03;
-
-double rel(double value, double expected) { return std::abs(value - expected) / std::abs(expected); }
-
-struct Estimate {
-  Adjacency adj;
-  CurvatureField field;
-};
-
-Estimate estimate(const Mesh& m, double radius) {
-  Estimate e{build_adjacency(m), {}};
-  EXPECT_EQ(count_edges(e.adj).inconsistent, 0u) << "test surface badly oriented";
-  e.field = curvature_tensors(m, e.adj, radius);
-  return e;
-}
-
-}  // namespace
-
 TEST(BallWalk, BallInsideTheOneRingMatchesEquationOneByHand) {
   // A vertex with a one-ring of six, the ball smaller than every incident edge:
   // only the clipped halves of the six edges count, and |B| is the sum of the

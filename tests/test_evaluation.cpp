@@ -14,23 +14,6 @@
 
 using namespace tpdm;
 
-namespace {
-
-Mesh plane_patch(int n, double z) {
-  Mesh m;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) m.points.emplace_back(double(i) / n, double(j) / n, z);
-  auto id = [&](int i, int j) { return static_cast<Index>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
-}
-
-}  // namespace
-
 TEST(Evaluation, ManifestErrorsNameTheLine) {
   test::TempDir dir;
   const std::string bad = dir.write("m.csv", "model,reference,distorted,mos\nbimba,a.off,b.off,high\n");

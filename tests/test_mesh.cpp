@@ -30,26 +30,6 @@ using tpdm::test::icosphere;
 using tpdm::test::torus;
 using tpdm::test::TempDir;
 
-namespace {
-
-constexpr double kTolerance = 0.03;
-
-double rel(double value, double expected) { return std::abs(value - expected) / std::abs(expected); }
-
-struct Estimate {
-  Adjacency adj;
-  CurvatureField field;
-};
-
-Estimate estimate(const Mesh& m, double radius) {
-  Estimate e{build_adjacency(m), {}};
-  EXPECT_EQ(count_edges(e.adj).inconsistent, 0u) << "test surface badly oriented";
-  e.field = curvature_tensors(m, e.adj, radius);
-  return e;
-}
-
-}  // namespace
-
 TEST(Mesh, VertexNormalsFromTheConnectivityAreTheScatteredOnes) {
   // Computed per vertex in parallel, they must be the scatter's bits.
   for (const Mesh& m : {torus(3.0, 1.0, 60, 20), hemisphere(1.0, 12, 40)}) {

@@ -16,23 +16,6 @@
 
 using namespace tpdm;
 
-namespace {
-
-Mesh plane_patch(int n, double z) {
-  Mesh m;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) m.points.emplace_back(double(i) / n, double(j) / n, z);
-  auto id = [&](int i, int j) { return static_cast<Index>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
-}
-
-}  // namespace
-
 TEST(Validation, PearsonAndSpearmanOnHandComputedData) {
   const std::vector<double> x = {1, 2, 3, 4, 5}, y = {2, 4, 5, 4, 5};
   // Pearson by hand: mean 3 and 4, sxy = 6, sxx = 10, syy = 6 -> 6 / sqrt(60).
