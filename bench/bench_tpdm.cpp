@@ -118,6 +118,14 @@ json compare_files(const std::string& ref_path, const std::string& dist_path, co
   return j;
 }
 
+// The benchmark's distorted mesh: a copy with noise of amplitude 0.0002
+// along the normals (the same connectivity).
+Mesh with_noise(const Mesh& ref) {
+  NoiseOptions noise;
+  noise.amplitude = 0.0002;
+  return add_noise(ref, noise);
+}
+
 // Mean ball population, from 2000 vertices spread over the mesh.
 double mean_ball(const Mesh& m, double ratio) {
   const Adjacency adj = build_adjacency(m);
@@ -231,10 +239,8 @@ int main(int argc, char** argv) {
     json size = {{"requested", n}};
     {
       const Mesh ref = bench::bumpy_torus_of_size(n);
-      NoiseOptions noise;
-      noise.amplitude = 0.0002;
       size["write_ply"] = timed([&] { write_mesh(ref, ref_path); });
-      write_mesh(add_noise(ref, noise), dist_path);
+      write_mesh(with_noise(ref), dist_path);
       write_mesh(bench::bumpy_torus_of_size(n, 1.1, 0.37), retri_path);
       if (n <= 1000000) {
         write_mesh(ref, dir + "/ref.obj");
@@ -297,10 +303,7 @@ int main(int argc, char** argv) {
                 "vertices", "ball", "ratio", "adjac. us/v", "curv us/v", "compare us/v");
     json rows = json::array();
     for (std::size_t n : parse_sizes(scaling_arg)) {
-      const Mesh ref = bench::bumpy_torus_of_size(n);
-      NoiseOptions noise;
-      noise.amplitude = 0.0002;
-      const Mesh dist = add_noise(ref, noise);
+      const Mesh ref = bench::bumpy_torus_of_size(n), dist = with_noise(ref);
       CompareOptions o;
       o.radius_ratio = ratio_for(ref, 90);
       CurvatureField f;
@@ -320,10 +323,7 @@ int main(int argc, char** argv) {
 
   // 4. Threads: curvature speed-up and identical results.
   if (threads_check && threads > 1) {
-    const Mesh ref = bench::bumpy_torus_of_size(sweep_size);
-    NoiseOptions noise;
-    noise.amplitude = 0.0002;
-    const Mesh dist = add_noise(ref, noise);
+    const Mesh ref = bench::bumpy_torus_of_size(sweep_size), dist = with_noise(ref);
     const double radius = 0.005 * box_diagonal(ref);
     const Adjacency adj = build_adjacency(ref);
     // 1 and all threads in turn, `repeats` times: the minimum of each.
@@ -434,10 +434,7 @@ int main(int argc, char** argv) {
                 repeats, "vertices", "tpdm_s", "hd_rms_s", "ratio", "1_thread_s", "speed-up", "same");
     json rows = json::array();
     for (std::size_t n : parse_sizes(distance_arg)) {
-      const Mesh ref = bench::bumpy_torus_of_size(n);
-      NoiseOptions noise;
-      noise.amplitude = 0.0002;
-      const Mesh dist = add_noise(ref, noise);
+      const Mesh ref = bench::bumpy_torus_of_size(n), dist = with_noise(ref);
       double t = std::numeric_limits<double>::infinity(), d = t, one = t;
       SurfaceDistance sd, sd1;
       for (int k = 0; k < repeats; ++k) {
@@ -465,10 +462,7 @@ int main(int argc, char** argv) {
                 repeats, "vertices", "prepare_s", "per_pair_s", "one_off_s", "saved");
     json rows = json::array();
     for (std::size_t n : parse_sizes(prepared_arg)) {
-      const Mesh ref = bench::bumpy_torus_of_size(n);
-      NoiseOptions noise;
-      noise.amplitude = 0.0002;
-      const Mesh dist = add_noise(ref, noise);
+      const Mesh ref = bench::bumpy_torus_of_size(n), dist = with_noise(ref);
       double prep = std::numeric_limits<double>::infinity(), pair = prep, once = prep;
       for (int k = 0; k < repeats; ++k) {
         std::unique_ptr<PreparedReference> p;
@@ -487,11 +481,9 @@ int main(int argc, char** argv) {
     const std::string tpdm = (std::filesystem::canonical("/proc/self/exe").parent_path().parent_path() / "tpdm").string();
     if (std::filesystem::exists(tpdm)) {
       const Mesh ref = bench::bumpy_torus_of_size(10000);
-      NoiseOptions noise;
-      noise.amplitude = 0.0002;
       const std::string a = dir + "/small_ref.ply", b = dir + "/small_dist.ply";
       write_mesh(ref, a);
-      write_mesh(add_noise(ref, noise), b);
+      write_mesh(with_noise(ref), b);
       auto run = [&](const std::string& command) {
         double best = std::numeric_limits<double>::infinity();
         for (int k = 0; k < 5; ++k) best = std::min(best, timed([&] { (void)!std::system(command.c_str()); }));
@@ -523,10 +515,8 @@ int main(int argc, char** argv) {
       std::size_t nv = 0;
       {
         const Mesh ref = bench::bumpy_torus_of_size(n);
-        NoiseOptions noise;
-        noise.amplitude = 0.0002;
         write_mesh(ref, dir + "/large_ref.ply");
-        write_mesh(add_noise(ref, noise), dir + "/large_dist.ply");
+        write_mesh(with_noise(ref), dir + "/large_dist.ply");
         nv = ref.points.size();
         // The same radius in vertices: the ratio shrinks as 1 / sqrt(n).
         ratio = ratio_1m > 0 ? ratio_1m * std::sqrt(1e6 / static_cast<double>(nv)) : 0.005;
