@@ -13,6 +13,26 @@
 
 namespace tpdm {
 
+namespace {
+
+// Point j of triangle (x, y, z), the f-th of its mesh, k per triangle:
+// uniform in the triangle (the unit square's upper half reflected), from the
+// generator's numbers 2 (f k + j) and 2 (f k + j) + 1; seed_hash = splitmix64(seed).
+Vec3 face_sample(std::uint64_t seed_hash, std::size_t f, std::size_t k, std::size_t j, const Vec3& x, const Vec3& y,
+                 const Vec3& z) {
+  double u = detail::uniform01_hashed(seed_hash, 2 * (f * k + j), 0);
+  double v = detail::uniform01_hashed(seed_hash, 2 * (f * k + j) + 1, 0);
+  if (u + v > 1) u = 1 - u, v = 1 - v;
+  return x + u * (y - x) + v * (z - x);
+}
+
+// What each of the k points of triangle (x, y, z) weighs: area / k.
+double face_sample_weight(const Vec3& x, const Vec3& y, const Vec3& z, std::size_t k) {
+  return 0.5 * (y - x).cross(z - x).norm() / static_cast<double>(std::max<std::size_t>(k, 1));
+}
+
+}  // namespace
+
 SurfaceSample sample_surface(const Mesh& mesh, const SamplingOptions& o) {
   if (o.samples_per_face < 0) throw Error(ErrorCode::usage, "invalid option: samples per face must be >= 0");
   SurfaceSample s;
@@ -25,18 +45,13 @@ SurfaceSample sample_surface(const Mesh& mesh, const SamplingOptions& o) {
       s.points.push_back(mesh.points[v]);
       s.weights.push_back(k == 0 ? vertex_area[v] : 0.0);
     }
+  const std::uint64_t seed = detail::splitmix64(o.seed);
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
     const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]];
-    const double w = 0.5 * (b - a).cross(c - a).norm() / static_cast<double>(std::max<std::size_t>(k, 1));
+    const double w = face_sample_weight(a, b, c, k);
     for (std::size_t j = 0; j < k; ++j) {
-      // Uniform in the triangle: reflect the unit square's upper half.
-      double u = uniform01(o.seed, 2 * (f * k + j), 0), v = uniform01(o.seed, 2 * (f * k + j) + 1, 0);
-      if (u + v > 1) {
-        u = 1 - u;
-        v = 1 - v;
-      }
-      s.points.push_back(a + u * (b - a) + v * (c - a));
+      s.points.push_back(face_sample(seed, f, k, j, a, b, c));
       s.weights.push_back(w);
     }
   }
@@ -118,7 +133,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
                            bool shared) {
   const std::size_t nv = a.points.size(), nf = a.triangles.size(), k = static_cast<std::size_t>(o.samples_per_face);
   const std::vector<std::uint8_t> used = referenced_vertices(a);
-  const std::vector<double> vertex_area = k == 0 ? vertex_areas(a) : std::vector<double>(nv, 0.0);
+  const std::vector<double> vertex_area = k == 0 ? vertex_areas(a) : std::vector<double>{};  // k > 0: they weigh 0
   const bool vertices_alone = !shared || k == 0;
   const std::uint64_t seed = detail::splitmix64(o.seed);
   // Each vertex's first triangle (shared), or the triangle of b its search found.
@@ -139,7 +154,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
       SurfacePoint sp = ib.closest(a.points[v], bound);
       if (!std::isfinite(sp.distance)) sp = ib.closest(a.points[v]);
       vertex_face[v] = sp.face;
-      p.add(vertex_area[v], sp.distance * sp.distance);
+      p.add(k == 0 ? vertex_area[v] : 0.0, sp.distance * sp.distance);
     }
   }
   // Each triangle of b's bounding sphere about its centroid.
@@ -175,15 +190,10 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
         for (std::size_t f = first; f < last; ++f) {
           const Triangle& t = a.triangles[f];
           const Vec3 &x = a.points[t[0]], &y = a.points[t[1]], &z = a.points[t[2]];
-          const double w = 0.5 * (y - x).cross(z - x).norm() / static_cast<double>(k);
+          const double w = face_sample_weight(x, y, z, k);
           const std::size_t from = m;
-          for (std::size_t j = 0; j < k; ++j, ++m) {
-            // Uniform in the triangle: reflect the unit square's upper half (as sample_surface).
-            double u = detail::uniform01_hashed(seed, 2 * (f * k + j), 0);
-            double v = detail::uniform01_hashed(seed, 2 * (f * k + j) + 1, 0);
-            if (u + v > 1) u = 1 - u, v = 1 - v;
-            points[m] = x + u * (y - x) + v * (z - x), weight[m] = w, owner[m] = static_cast<Index>(f);
-          }
+          for (std::size_t j = 0; j < k; ++j, ++m)  // sample_surface's points
+            points[m] = face_sample(seed, f, k, j, x, y, z), weight[m] = w, owner[m] = static_cast<Index>(f);
           if (!vertices_alone)
             for (Index v : t)
               if (vertex_face[v] == f)  // the vertex's first triangle
@@ -209,8 +219,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
         ib.triangles_near(g, reach * (1 + 1e-9), near);
         // Each candidate's bounding sphere (about its centroid): a lower bound
         // on a point's distance to it, tested for all candidates at once
-        // with the point's bound; the box, then the exact distance, for the
-        // few that pass.
+        // with the point's bound; the exact distance for the few that pass.
         const std::size_t nn = near.size();
         cx.resize(nn), cy.resize(nn), cz.resize(nn), radius.resize(nn), gap.resize(nn);
         for (std::size_t i = 0; i < nn; ++i) {

@@ -6,6 +6,7 @@
 
 #include <numeric>
 
+#include "pairs.hpp"
 #include "surfaces.hpp"
 #include "tpdm/distortion.hpp"
 #include "tpdm/error.hpp"
@@ -28,11 +29,6 @@ Mesh moved(Mesh m, double scale) {
   return m;
 }
 
-Mesh noisy(const Mesh& m, double amplitude) {
-  NoiseOptions o;
-  o.amplitude = amplitude;
-  return add_noise(m, o);
-}
 
 }  // namespace
 
@@ -65,14 +61,14 @@ TEST(Fmpd, IdenticalMeshesGiveZeroAndNoiseRaisesIt) {
   EXPECT_EQ(fmpd(ref, ref).fmpd, 0.0);
   double last = 0;
   for (double a : {0.0005, 0.001, 0.002, 0.004}) {
-    const double x = fmpd(ref, noisy(ref, a)).unclamped;
+    const double x = fmpd(ref, noisy(ref, a, Region::all, 1)).unclamped;
     EXPECT_GT(x, last) << a;
     last = x;
   }
 }
 
 TEST(Fmpd, InvariantToRigidMotionAndScale) {
-  const Mesh ref = torus(1.0, 0.4, 60, 30), dist = noisy(ref, 0.002);
+  const Mesh ref = torus(1.0, 0.4, 60, 30), dist = noisy(ref, 0.002, Region::all, 1);
   const double base = fmpd(ref, dist).unclamped;
   EXPECT_NEAR(fmpd(moved(ref, 1), moved(dist, 1)).unclamped, base, 1e-9 * base);
   EXPECT_NEAR(fmpd(moved(ref, 1000), moved(dist, 1000)).unclamped, base, 1e-9 * base);
@@ -81,7 +77,7 @@ TEST(Fmpd, InvariantToRigidMotionAndScale) {
 }
 
 TEST(Fmpd, SameBitsForAnyThreadCount) {
-  const Mesh ref = torus(1.0, 0.4, 120, 60), dist = noisy(ref, 0.003);
+  const Mesh ref = torus(1.0, 0.4, 120, 60), dist = noisy(ref, 0.003, Region::all, 1);
   set_thread_count(1);
   const FmpdResult one = fmpd(ref, dist);
   set_thread_count(2);

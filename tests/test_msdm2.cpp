@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "pairs.hpp"
 #include "surfaces.hpp"
 #include "tpdm/distortion.hpp"
 #include "tpdm/error.hpp"
@@ -16,20 +17,6 @@
 using namespace tpdm;
 using namespace tpdm::test;
 
-namespace {
-
-Mesh noisy(const Mesh& m, double amplitude) {
-  NoiseOptions o;
-  o.amplitude = amplitude;
-  return add_noise(m, o);
-}
-
-Mesh scaled(Mesh m, double s, const Vec3& shift) {
-  for (Vec3& p : m.points) p = s * p + shift;
-  return m;
-}
-
-}  // namespace
 
 TEST(Msdm2, BimbaPairGivesMepp2sValues) {
   const Mesh original = read_mesh(TPDM_REPO_DATA "/bimba.off");
@@ -54,7 +41,7 @@ TEST(Msdm2, IdenticalMeshesGiveZeroAndNoiseRaisesIt) {
   EXPECT_EQ(msdm2(bimba, bimba).msdm2, 0.0);
   double last = 0;
   for (double a : {0.0005, 0.001, 0.002, 0.004}) {
-    const double x = msdm2(ref, noisy(ref, a)).msdm2;
+    const double x = msdm2(ref, noisy(ref, a, Region::all, 1)).msdm2;
     EXPECT_GT(x, last) << a;
     last = x;
   }
@@ -63,7 +50,7 @@ TEST(Msdm2, IdenticalMeshesGiveZeroAndNoiseRaisesIt) {
 TEST(Msdm2, InvariantToTranslationAndScale) {
   // A scanned mesh: on a regular grid MEPP2's walk meets exact ties (an edge
   // square to the radius) that rounding after a motion breaks either way.
-  const Mesh ref = read_mesh(TPDM_REPO_DATA "/bimba.off"), dist = noisy(ref, 0.002);
+  const Mesh ref = read_mesh(TPDM_REPO_DATA "/bimba.off"), dist = noisy(ref, 0.002, Region::all, 1);
   const Vec3 shift(3, -1, 7);
   for (bool barycentric : {false, true}) {
     Msdm2Options o;
@@ -74,7 +61,8 @@ TEST(Msdm2, InvariantToTranslationAndScale) {
     // after a motion can change: then the value moves a little.
     const double tolerance = barycentric ? 1e-9 : 1e-4;
     for (double s : {1.0, 100.0}) {
-      const Msdm2Result m = msdm2(scaled(ref, s, shift), scaled(dist, s, shift), o);
+      const Eigen::Affine3d motion(Eigen::Translation3d(shift) * Eigen::Scaling(s));
+      const Msdm2Result m = msdm2(transformed(ref, motion), transformed(dist, motion), o);
       EXPECT_NEAR(m.msdm2, base.msdm2, tolerance) << s << " " << barycentric;
       EXPECT_NEAR(m.reverse, base.reverse, tolerance) << s << " " << barycentric;
     }
@@ -82,7 +70,7 @@ TEST(Msdm2, InvariantToTranslationAndScale) {
 }
 
 TEST(Msdm2, SameBitsForAnyThreadCount) {
-  const Mesh ref = torus(1.0, 0.4, 100, 50), dist = noisy(ref, 0.003);
+  const Mesh ref = torus(1.0, 0.4, 100, 50), dist = noisy(ref, 0.003, Region::all, 1);
   set_thread_count(1);
   const Msdm2Result one = msdm2(ref, dist);
   set_thread_count(2);
@@ -94,7 +82,7 @@ TEST(Msdm2, SameBitsForAnyThreadCount) {
 }
 
 TEST(Msdm2, OneDirectionIsMepp2sValueAlone) {
-  const Mesh ref = torus(1.0, 0.4, 60, 30), dist = noisy(ref, 0.004);
+  const Mesh ref = torus(1.0, 0.4, 60, 30), dist = noisy(ref, 0.004, Region::all, 1);
   Msdm2Options one;
   one.both_directions = false;
   const Msdm2Result both = msdm2(ref, dist), alone = msdm2(ref, dist, one);
@@ -107,7 +95,7 @@ TEST(Msdm2, OneDirectionIsMepp2sValueAlone) {
 }
 
 TEST(Msdm2, BarycentricOptionMovesTheValueLittle) {
-  const Mesh ref = torus(1.0, 0.4, 80, 40), dist = noisy(ref, 0.002);
+  const Mesh ref = torus(1.0, 0.4, 80, 40), dist = noisy(ref, 0.002, Region::all, 1);
   Msdm2Options o;
   o.barycentric = true;
   const double mepp2 = msdm2(ref, dist).msdm2, exact = msdm2(ref, dist, o).msdm2;
