@@ -2,8 +2,8 @@
 // geodes_principal_curvature_per_vert walks it (docs/metrics.md, MSDM2).
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <limits>
 
 #include "msdm2_stages.hpp"
 
