@@ -372,7 +372,10 @@ int main(int argc, char** argv) {
   }
 
   // 6. Vertices of very high valence (issue 19): an n-gon (ear cut on
-  // reading) and a fan of n triangles around one vertex, each against itself.
+  // reading) and a fan of n triangles around one vertex, each against itself;
+  // both are planes (every ball flat: T = 0 from a walk that only counts), so
+  // also the fan as a cone (hub raised by half the radius), where every ball
+  // is clipped in full (about 900 cut triangles and border edges per ball).
   if (hubs) {
     const int n = static_cast<int>(hub_size);
     std::string gon = "OFF\n" + std::to_string(n) + " 1 0\n";
@@ -387,10 +390,12 @@ int main(int argc, char** argv) {
     for (int i = 0; i < n; ++i) gon += " " + std::to_string(i);
     gon += "\n";
     for (int i = 0; i < n; ++i) fan += "3 0 " + std::to_string(1 + i) + " " + std::to_string(1 + (i + 1) % n) + "\n";
+    std::string cone = fan;
+    cone.replace(cone.find("\n0 0 0\n"), 7, "\n0 0 0.5\n");
     json rows = json::array();
     std::printf("\nvertices of high valence, each mesh against itself\n%10s %10s %10s %10s %10s\n", "mesh", "vertices",
                 "ball", "read", "compare");
-    for (const auto& [name, text] : {std::pair{"n-gon", &gon}, std::pair{"fan", &fan}}) {
+    for (const auto& [name, text] : {std::pair{"n-gon", &gon}, std::pair{"fan", &fan}, std::pair{"cone", &cone}}) {
       Mesh m;
       const double read = timed([&] { m = parse_mesh(*text, MeshFormat::off, "hub.off"); });
       CompareResult r;

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <limits>
 #include <new>
+#include <optional>
 
 #include "angle.hpp"
 #include "tpdm/error.hpp"
@@ -125,12 +126,14 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
     for (double& x : st.tensor) x = 0;
     st.on_border = false;
     st.regular = true;
+    st.flat = true;
     const auto ring = adj.neighbours(static_cast<Index>(v));
     const auto ring_edges = adj.neighbour_edges(static_cast<Index>(v));
     for (std::size_t k = 0; k < ring.size(); ++k) {
       const Index e = ring_edges[k];
       st.on_border |= adj.edge_kind[e] == EdgeKind::border;
       st.regular &= adj.edge_kind[e] == EdgeKind::interior || adj.edge_kind[e] == EdgeKind::border;
+      st.flat &= d.edge_weight[e] == 0;
       const double s = 0.5 * d.edge_weight[e];
       const Vec3 u = mesh.points[ring[k]] - mesh.points[v];
       st.tensor[0] += s * u[0] * u[0];
@@ -141,6 +144,23 @@ BallData ball_data(const Mesh& mesh, const Adjacency& adj) {
       st.tensor[5] += s * u[1] * u[2];
     }
     st.area = vertex_area(mesh, adj, static_cast<Index>(v));
+  }
+  // The border edges of each vertex on a border, in its ring's order.
+  for (std::size_t v = 0; v < nv; ++v) {
+    VertexStar& st = d.stars[v];
+    st.border_first = static_cast<Index>(d.border.size());
+    if (!st.on_border) continue;
+    const Index u = static_cast<Index>(v);
+    const auto ring = adj.neighbours(u);
+    const auto ring_edges = adj.neighbour_edges(u);
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const Index w = ring[k], e = ring_edges[k];
+      if (adj.edge_kind[e] != EdgeKind::border) continue;
+      const Index f = adj.edge_faces[e][0] != kNoFace ? adj.edge_faces[e][0] : adj.edge_faces[e][1];
+      const Triangle& tri = mesh.triangles[f];
+      const Vec3 &a = mesh.points[tri[0]], &b = mesh.points[tri[1]], &c = mesh.points[tri[2]];
+      d.border.push_back({(mesh.points[w] - mesh.points[u]).normalized(), 0.5 * (b - a).cross(c - a).norm(), u, w, f});
+    }
   }
   return d;
 }
@@ -247,12 +267,9 @@ void walk(Ball& b, Index v, bool compensate_borders) {
       }
     }
     if (st.on_border && compensate_borders) {
-      for (Index k = ring_begin; k < ring_end; ++k) {
-        const Index w = adj.ring_vertex[k], e = adj.ring_edge[k];
-        if (adj.edge_kind[e] != EdgeKind::border || (stamp[w] == in_mark && w < u)) continue;
-        const auto& faces = adj.edge_faces[e];
-        ws.border.push_back({(points[w] - points[u]).normalized(), faces[0] != kNoFace ? faces[0] : faces[1], 0.0});
-      }
+      const std::vector<BorderEdge>& edges = b.data.border;
+      for (std::size_t j = st.border_first; j < edges.size() && edges[j].u == u; ++j)
+        if (!(stamp[edges[j].w] == in_mark && edges[j].w < u)) ws.border.push_back({&edges[j], 0.0});
     }
   }
   for (int k = 0; k < 6; ++k) b.t[k] = t[k];
@@ -316,6 +333,8 @@ void clip_crossing_edges(Ball& b) {
     return exit_parameter(exit_terms(points[y], points[z], c, r2));  // not reached on a mesh: the same number
   };
   ws.batch.reserve(cut_count + crossing_count);
+  if (ws.cut_face.size() < cut_count + crossing_count) ws.cut_face.resize(2 * (cut_count + crossing_count));
+  Index* const cut_face = ws.cut_face.data();
   std::size_t n = 0;
   for (std::size_t i = 0; i < cut_count; ++i) {
     const BallWorkspace::Cut& cu = ws.cut[i];
@@ -323,6 +342,7 @@ void clip_crossing_edges(Ball& b) {
     const Index pk = tri[cu.lone], pi = tri[kNext[cu.lone]], pj = tri[kNext[kNext[cu.lone]]];
     const double ti = cu.one_inside ? exit_of(pk, pi) : exit_of(pi, pk);
     const double tj = cu.one_inside ? exit_of(pk, pj) : exit_of(pj, pk);
+    cut_face[n] = cu.face;
     ws.batch.set(n++, points[pk], points[pi], points[pj], cu.one_inside, ti, tj);
   }
   double t[6];
@@ -348,6 +368,7 @@ void clip_crossing_edges(Ball& b) {
     const bool x_in = stamp[x] == in_mark;
     const double other = exit_of(x_in ? x : u, x_in ? w : x);  // the other crossing edge
     const Index pk = x_in ? w : u, pi = x_in ? x : w, pj = x_in ? u : x;
+    cut_face[n] = f;
     ws.batch.set(n++, points[pk], points[pi], points[pj], !x_in, x_in ? other : te, x_in ? te : other);
   }
   for (int k = 0; k < 6; ++k) b.t[k] = t[k];
@@ -369,6 +390,36 @@ void clip_cut_triangles(Ball& b) {
   b.area = area;
 }
 
+// The cut triangles of a ball by face: open addressing over ws.cut_face,
+// filled only for a ball whose border edges have cut triangles.
+class CutFaces {
+ public:
+  CutFaces(BallWorkspace& ws, std::size_t n) : face_(ws.cut_face.data()) {
+    std::size_t size = 16;  // at most half full
+    while (size < 2 * n) size *= 2;
+    if (ws.face_slot.size() < size) ws.face_slot.resize(size);
+    slot_ = ws.face_slot.data();
+    mask_ = size - 1;
+    std::fill_n(slot_, size, kNoFace);
+    for (std::size_t m = 0; m < n; ++m) {
+      std::size_t h = hash(face_[m]);
+      while (slot_[h] != kNoFace) h = (h + 1) & mask_;
+      slot_[h] = static_cast<Index>(m);
+    }
+  }
+  // The index in the batch of face f, or kNoFace.
+  Index find(Index f) const {
+    for (std::size_t h = hash(f);; h = (h + 1) & mask_)
+      if (slot_[h] == kNoFace || face_[slot_[h]] == f) return slot_[h];
+  }
+
+ private:
+  std::size_t hash(Index f) const { return (static_cast<std::uint64_t>(f) * 0x9E3779B97F4A7C15ull >> 32) & mask_; }
+  const Index* face_;
+  Index* slot_;
+  std::size_t mask_;
+};
+
 // Phase 4: T = the sum / |B|; along each border direction the estimate lacks
 // the fraction c of |B| in the strip that has no dihedral angle (3/4 of the
 // border triangle's part in the ball): that component is divided by (1 - c),
@@ -384,33 +435,100 @@ BallTensor tensor_of(Ball& b) {
   out.tensor *= inv;
   if (b.ws.border.empty()) return out;
   const Vec3* points = b.mesh.points.data();
+  const std::uint32_t* stamp = b.ws.stamp.get();
+  const std::uint32_t in = b.in_mark;
+  std::optional<CutFaces> cut_faces;
   double missing = 0;
   for (auto& item : b.ws.border) {
-    // Area inside the ball of the border triangle: the same numbers as the walk's own clipping.
-    const Triangle& tri = b.mesh.triangles[item.face];
-    const double part = cut_triangle_ball_area(points[tri[0]], points[tri[1]], points[tri[2]], b.c, b.radius);
+    // Area inside the ball of the border triangle: the whole triangle's, or
+    // phase 3's when the sphere cuts it (the same kernel on the same corners
+    // and exit parameters as cut_triangle_ball_area would use).
+    const Index face = item.edge->face;
+    const Triangle& tri = b.mesh.triangles[face];
+    double part;
+    if (stamp[tri[0]] == in && stamp[tri[1]] == in && stamp[tri[2]] == in) {
+      part = item.edge->whole;
+    } else {
+      if (!cut_faces) cut_faces.emplace(b.ws, b.cuts);
+      const Index m = cut_faces->find(face);
+      part = m != kNoFace ? b.ws.cut_area[m]
+                          : cut_triangle_ball_area(points[tri[0]], points[tri[1]], points[tri[2]], b.c, b.radius);
+    }
     missing += (item.strip = kBorderStripFraction * part) * inv;
   }
   const double cap = std::min(missing, kMaxBorderFraction);
   const double k = cap / (missing * (1 - cap));
   const Mat3 t0 = out.tensor;
+  double o[9];  // out.tensor, column by column: summed in registers
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) o[i + 3 * j] = t0(i, j);
   for (const auto& item : b.ws.border) {
-    const Vec3& d = item.direction;
-    out.tensor += (k * item.strip * inv) * d.dot(t0 * d) * d * d.transpose();
+    const Vec3& d = item.edge->direction;
+    const double s = (k * item.strip * inv) * d.dot(t0 * d);
+    const double sd[3] = {s * d[0], s * d[1], s * d[2]};
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) o[i + 3 * j] += sd[i] * d[j];  // += s d dᵀ
   }
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) out.tensor(i, j) = o[i + 3 * j];
   return out;
+}
+
+// A flat ball (every vertex inside flat: every edge touching it has beta =
+// 0) has T = 0, whose entries are sums of zeros; the principal curvatures of
+// any zero tensor are the same, and |B| is not needed. Where the centre is
+// flat, a walk that only counts the vertices inside is tried first; it stops
+// at the first vertex that is not flat (its stamps are then discarded).
+std::size_t flat_ball_vertices(Ball& b, Index v) {
+  const Adjacency& adj = b.adj;
+  BallWorkspace& ws = b.ws;
+  const Vec3* points = b.mesh.points.data();
+  const Vec3 c = b.c;
+  const double r2 = b.r2;
+  const std::uint32_t in_mark = b.in_mark, out_mark = b.out_mark;
+  std::uint32_t* stamp = ws.stamp.get();
+  std::size_t inside_count = 0;
+  ws.queue[inside_count++] = v;
+  stamp[v] = in_mark;
+  for (std::size_t qi = 0; qi < inside_count; ++qi) {
+    const Index u = ws.queue[qi];
+    if (!b.data.stars[u].flat) return 0;
+    const Index ring_begin = adj.ring_offset[u], ring_end = adj.ring_offset[u + 1];
+    if (inside_count + (ring_end - ring_begin) > ws.queue.size()) ws.queue.resize(2 * (inside_count + ring_end - ring_begin));
+    Index* queue = ws.queue.data();
+    for (Index k = ring_begin; k < ring_end; ++k) {
+      const Index w = adj.ring_vertex[k];
+      const std::uint32_t s = stamp[w];
+      if (s == in_mark || s == out_mark) continue;
+      const bool in = (points[w] - c).squaredNorm() <= r2;  // the walk's test
+      stamp[w] = in ? in_mark : out_mark;
+      if (in) queue[inside_count++] = w;
+    }
+  }
+  return inside_count;
+}
+
+void next_marks(BallWorkspace& ws) {
+  if (ws.mark > std::numeric_limits<std::uint32_t>::max() - 4) {
+    std::fill_n(ws.stamp.get(), ws.vertices, 0u);
+    ws.mark = 0;
+  }
+  ws.mark += 2;
 }
 
 }  // namespace
 
 BallTensor curvature_tensor_at(const Mesh& mesh, const Adjacency& adj, const BallData& data, Index v,
                                double radius, BallWorkspace& ws, bool compensate_borders) {
-  if (ws.mark > std::numeric_limits<std::uint32_t>::max() - 4) {
-    std::fill_n(ws.stamp.get(), ws.vertices, 0u);
-    ws.mark = 0;
-  }
-  ws.mark += 2;
+  next_marks(ws);
   Ball b{mesh, adj, data, ws, mesh.points[v], radius, radius * radius, ws.mark, ws.mark + 1};
+  if (data.stars[v].flat) {
+    BallTensor out;
+    if ((out.vertices = flat_ball_vertices(b, v)) > 0) return out;
+    next_marks(ws);
+    b.in_mark = ws.mark;
+    b.out_mark = ws.mark + 1;
+  }
   walk(b, v, compensate_borders);
   clip_crossing_edges(b);
   clip_cut_triangles(b);

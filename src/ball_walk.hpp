@@ -34,6 +34,17 @@ struct VertexStar {
   double area;            // sum_f |f| / 3
   bool on_border;         // has a border edge
   bool regular;           // every edge interior or border: each edge's triangle on either side is known
+  bool flat;              // every edge's beta / |e| is 0 (a plane): it adds nothing to any ball's tensor
+  Index border_first;     // where its border edges start in BallData::border (when on_border)
+};
+
+// A border edge u-w seen from u, for the compensation at borders: what every
+// ball that holds u would compute again.
+struct BorderEdge {
+  Vec3 direction;  // (w - u) normalised
+  double whole;    // area of its triangle, as cut_triangle_ball_area gives it when wholly inside
+  Index u, w;
+  Index face;      // its triangle
 };
 
 // Everything the ball walk reads, built once per mesh.
@@ -42,6 +53,7 @@ struct BallData {
   // length is s beta(e) / |e| d dᵀ, d = the edge's vector (either way).
   FirstTouchVector<double> edge_weight;  // filled in parallel (first_touch.hpp)
   FirstTouchVector<VertexStar> stars;
+  std::vector<BorderEdge> border;  // each vertex's border edges together, in ring order
 };
 
 BallData ball_data(const Mesh& mesh, const Adjacency& adjacency);
@@ -67,15 +79,16 @@ struct BallWorkspace {
     std::uint8_t one_inside;  // inside (the others outside) or outside
   };
   std::vector<Cut> cut;                         // those found around irregular vertices
-  struct BorderEdge {
-    Vec3 direction;
-    Index face;
+  struct Border {
+    const BorderEdge* edge;
     double strip;  // area of the strip without dihedral angle
   };
-  std::vector<BorderEdge> border;               // border edges in the ball
+  std::vector<Border> border;                   // border edges in the ball
   std::vector<double> edge_lanes;               // the crossing edges' vectors and exit terms, in lanes
   CutTriangleBatch batch;                       // the cut triangles' inputs, in lanes
+  std::vector<Index> cut_face;                  // their faces
   std::vector<double> cut_area;                 // their areas inside (first half) and whole (second half)
+  std::vector<Index> face_slot;                 // open addressing: a cut triangle's face -> its index in batch
   std::size_t vertices;
   std::uint32_t mark = 0;
 
@@ -84,7 +97,7 @@ struct BallWorkspace {
 
 struct BallTensor {
   Mat3 tensor = Mat3::Zero();  // T(v) of eq. 1
-  double area = 0;             // |B|
+  double area = 0;             // |B| (0 for a flat ball: every edge touching it has beta = 0, T = 0 without it)
   std::size_t vertices = 0;    // vertices inside the ball
 };
 

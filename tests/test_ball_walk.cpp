@@ -121,3 +121,107 @@ TEST(BallWalk, ConvexRoofHasPositiveDihedralAngle) {
   EXPECT_LT(dihedral_angle(a, b, Vec3(0.5, 1, 0.2), Vec3(0.5, -1, 0.2)), 0);
   EXPECT_NEAR(dihedral_angle(a, b, Vec3(0.5, 1, 0), Vec3(0.5, -1, 0)), 0, 1e-15);
 }
+
+namespace {
+
+// A fan of n triangles around a hub at height h over the unit circle (a
+// plane when h = 0, z = 0 exactly); `lift` raises rim vertex 1 by that much.
+Mesh fan(int n, double h, double lift = 0) {
+  Mesh m;
+  m.points.push_back({0, 0, h});
+  for (int k = 0; k < n; ++k)
+    m.points.push_back({std::cos(2 * std::numbers::pi * k / n), std::sin(2 * std::numbers::pi * k / n), k == 1 ? lift : 0});
+  for (int k = 0; k < n; ++k)
+    m.triangles.push_back({0, static_cast<Index>(1 + k), static_cast<Index>(1 + (k + 1) % n)});
+  return m;
+}
+
+// The vertices that the walk from v reaches inside the sphere (through such vertices).
+std::vector<char> walked(const Mesh& m, const Adjacency& adj, Index v, double r) {
+  std::vector<char> in(m.points.size(), 0);
+  std::vector<Index> stack{v};
+  in[v] = 1;
+  while (!stack.empty()) {
+    const Index u = stack.back();
+    stack.pop_back();
+    for (Index w : adj.neighbours(u))
+      if (!in[w] && (m.points[w] - m.points[v]).squaredNorm() <= r * r) {
+        in[w] = 1;
+        stack.push_back(w);
+      }
+  }
+  return in;
+}
+
+}  // namespace
+
+TEST(BallWalk, FlatBallsAreZeroAndCountTheirVerticesLikeAnyOther) {
+  // A plane (every beta = 0) gives T = 0 from a walk that only counts; a
+  // plane with one vertex raised gives eq. 1 in every ball that reaches it,
+  // also where the centre itself is flat.
+  for (const double lift : {0.0, 0.02}) {
+    const Mesh m = fan(600, 0, lift);
+    const Adjacency adj = build_adjacency(m);
+    const BallData data = ball_data(m, adj);
+    BallWorkspace ws(m.points.size());
+    int curved = 0;
+    for (double r : {0.02, 0.1, 1.5})
+      for (Index v = 0; v < m.points.size(); v += 5) {
+        const BallTensor walk = curvature_tensor_at(m, adj, data, v, r, ws, false);
+        const BallTensor direct = ball_by_brute_force(m, adj, v, r);
+        ASSERT_EQ(walk.vertices, direct.vertices) << "vertex " << v << " r " << r;
+        if (lift == 0) {
+          EXPECT_EQ(direct.tensor.norm(), 0.0);
+          EXPECT_EQ(walk.tensor.norm(), 0.0) << "vertex " << v << " r " << r;
+        } else {
+          curved += direct.tensor.norm() > 0;
+          EXPECT_LT((walk.tensor - direct.tensor).norm(), 1e-10 * (1 + direct.tensor.norm()))
+              << "vertex " << v << " r " << r;
+        }
+      }
+    if (lift > 0) EXPECT_GT(curved, 10);
+  }
+}
+
+TEST(BallWalk, BorderCompensationIsTheStripCorrectionOfThePlainTensor) {
+  // Phase 4 restated: with T the plain eq. 1 and, for each border edge that
+  // touches the walked set, strip = 3/4 of its triangle's part in the ball,
+  // c = sum strip / |B| capped at 1/2, T' = T + sum (c / sum strip/|B|) /
+  // (1 - c) strip / |B| (d.T d) d dᵀ. The walk takes the parts from its own
+  // clipped triangles; here each one is clipped alone. An open hemisphere and
+  // a cone over a dense rim (every border triangle cut by the sphere).
+  const Mesh meshes[] = {hemisphere(1.0, 10, 24), fan(400, 0.5)};
+  for (const Mesh& m : meshes) {
+    const Adjacency adj = build_adjacency(m);
+    const BallData data = ball_data(m, adj);
+    BallWorkspace ws(m.points.size());
+    int compensated = 0;
+    for (double r : {0.05, 0.2, 0.6})
+      for (Index v = 0; v < m.points.size(); v += 3) {
+        const BallTensor plain = curvature_tensor_at(m, adj, data, v, r, ws, false);
+        const BallTensor walk = curvature_tensor_at(m, adj, data, v, r, ws, true);
+        const std::vector<char> in = walked(m, adj, v, r);
+        std::vector<std::pair<Vec3, double>> strips;  // direction, strip
+        double missing = 0;
+        for (std::size_t e = 0; e < adj.edge_count(); ++e) {
+          const auto [x, y] = adj.edge_vertices[e];
+          if (adj.edge_kind[e] != EdgeKind::border || !(in[x] || in[y])) continue;
+          const Index f = adj.edge_faces[e][0] != kNoFace ? adj.edge_faces[e][0] : adj.edge_faces[e][1];
+          const Triangle& t = m.triangles[f];
+          const double part = triangle_ball_area(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[v], r);
+          strips.push_back({(m.points[y] - m.points[x]).normalized(), 0.75 * part});
+          missing += 0.75 * part / plain.area;
+        }
+        Mat3 expected = plain.tensor;
+        if (!strips.empty()) {
+          const double c = std::min(missing, 0.5), k = c / (missing * (1 - c));
+          for (const auto& [d, strip] : strips)
+            expected += k * strip / plain.area * d.dot(plain.tensor * d) * d * d.transpose();
+          ++compensated;
+        }
+        EXPECT_NEAR(walk.area, plain.area, 1e-15 * plain.area);
+        EXPECT_LT((walk.tensor - expected).norm(), 1e-11 * (1 + expected.norm())) << "vertex " << v << " r " << r;
+      }
+    EXPECT_GT(compensated, 20);
+  }
+}
