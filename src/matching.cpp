@@ -176,6 +176,21 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
 SurfaceIndex::~SurfaceIndex() = default;
 
 SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance, Index prefer) const {
+  SurfacePoint out;
+  const double d2 = search(p, max_distance, prefer, out);
+  if (!(d2 < std::numeric_limits<double>::infinity())) return kNotProjected;
+  out.distance = std::sqrt(d2);
+  return out;
+}
+
+double SurfaceIndex::closest_squared_distance(const Vec3& p, double max_distance, Index* face) const {
+  SurfacePoint out;
+  const double d2 = search(p, max_distance, kNoVertex, out);
+  if (face && d2 < std::numeric_limits<double>::infinity()) *face = out.face;
+  return d2;
+}
+
+double SurfaceIndex::search(const Vec3& p, double max_distance, Index prefer, SurfacePoint& out) const {
   QueryState s;
   s.prefer = prefer;
   s.best_has = false;
@@ -204,9 +219,9 @@ SurfacePoint SurfaceIndex::closest(const Vec3& p, double max_distance, Index pre
     rtcInitPointQueryContext(&context);
     rtcPointQuery(impl_->scene, &query, &context, query_callback, &s);
   }
-  if (s.best.face == std::numeric_limits<Index>::max()) return kNotProjected;
-  s.best.distance = std::sqrt(s.best_d2);
-  return s.best;
+  if (s.best.face == std::numeric_limits<Index>::max()) return std::numeric_limits<double>::infinity();
+  out = s.best;
+  return s.best_d2;
 }
 
 namespace {

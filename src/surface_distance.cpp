@@ -7,6 +7,7 @@
 #include "tpdm/adjacency.hpp"
 #include "tpdm/distortion.hpp"
 #include "tpdm/error.hpp"
+#include "clones.hpp"
 #include "closest_point.hpp"
 #include "counter_random.hpp"
 #include "scaling.hpp"
@@ -120,6 +121,67 @@ double squared_distance(const Mesh& m, Index f, const Vec3& p) {
   return detail::closest_point(p, m.points[t[0]], m.points[t[1]], m.points[t[2]], bary);
 }
 
+// out[i] > 0 where p lies farther than d from sphere i (centre x0, y0, z0,
+// radius r0). Clones for AVX-512, AVX2 and the baseline: the same bits.
+TPDM_CLONES
+void sphere_gaps(std::size_t n, const double* __restrict x0, const double* __restrict y0, const double* __restrict z0,
+                 const double* __restrict r0, double px, double py, double pz, double d, double* __restrict out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ex = px - x0[i], ey = py - y0[i], ez = pz - z0[i], r = r0[i] + d;
+    out[i] = ex * ex + ey * ey + ez * ez - r * r;
+  }
+}
+
+// A lower bound on the distance from p to a triangle, tighter than its
+// bounding sphere for the neighbours of the triangle a sample lies on: with n
+// the unit normal and m_k the unit outward normals of the edges in the plane,
+// |p - q|^2 >= (n.(p - a))^2 + max(0, max_k m_k.(p - x_k))^2 for every q of
+// the triangle. Made for a candidate the first time a sample needs it; a
+// triangle far from equilateral (|cross| < 1e-3 of the longest edge squared)
+// gets none. A candidate is skipped only when the bound exceeds the sample's
+// bound d by far more than both computations' rounding (1e-10 of d and the
+// longest edge; the sample is within d + 2 edges of the triangle), so that
+// its exact distance could not have been smaller.
+class PrismBounds {
+ public:
+  void reset(std::size_t n) {
+    state_.assign(n, 0);
+    if (bound_.size() < n) bound_.resize(n);
+  }
+  // Whether triangle f (candidate i) lies farther than d from p, for sure.
+  bool farther(std::size_t i, const Mesh& m, Index f, const Vec3& p, double d) {
+    if (state_[i] == 0) state_[i] = make(bound_[i], m, f) ? 1 : 2;
+    if (state_[i] == 2) return false;
+    const Bound& b = bound_[i];
+    const double h = b.n.dot(p - b.x[0]);
+    double out = 0;
+    for (int k = 0; k < 3; ++k) out = std::max(out, b.m[k].dot(p - b.x[k]));
+    const double reach = d + 1e-10 * (d + b.size);  // |p - x_0| <= d + 2 size past the sphere test
+    return h * h + out * out > reach * reach;
+  }
+
+ private:
+  struct Bound {
+    Vec3 x[3], n, m[3];
+    double size;  // the longest edge
+  };
+  static bool make(Bound& b, const Mesh& m, Index f) {
+    const Triangle& t = m.triangles[f];
+    for (int k = 0; k < 3; ++k) b.x[k] = m.points[t[k]];
+    const Vec3 cross = (b.x[1] - b.x[0]).cross(b.x[2] - b.x[0]);
+    double longest2 = 0;
+    for (int k = 0; k < 3; ++k) longest2 = std::max(longest2, (b.x[(k + 1) % 3] - b.x[k]).squaredNorm());
+    const double len = cross.norm();
+    if (!(len >= 1e-3 * longest2) || !std::isfinite(len)) return false;
+    b.n = cross / len;
+    for (int k = 0; k < 3; ++k) b.m[k] = (b.x[(k + 1) % 3] - b.x[k]).cross(b.n).normalized();
+    b.size = std::sqrt(longest2);
+    return true;
+  }
+  std::vector<std::uint8_t> state_;  // 0: not made yet, 1: made, 2: none
+  std::vector<Bound> bound_;
+};
+
 // The samples of sample_surface, from a to b, without holding them, each
 // triangle's together: their bounds (the exact distance to b's same
 // triangle when the meshes share their connectivity, else to the triangles
@@ -142,6 +204,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
     for (std::size_t f = nf; f-- > 0;)
       for (Index v : a.triangles[f]) vertex_face[v] = static_cast<Index>(f);
   constexpr std::size_t vertex_chunk = 4096, face_chunk = 1024;
+  constexpr std::size_t kPairCandidates = 256;  // past that, a range query per sample
   const std::size_t nvc = vertices_alone ? (nv + vertex_chunk - 1) / vertex_chunk : 0;
   const std::size_t nfc = k ? (nf + face_chunk - 1) / face_chunk : 0;
   std::vector<Partial> partial(nvc + nfc);
@@ -177,10 +240,12 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
     std::vector<Vec3> points(2 * (k + 3));
     std::vector<double> best(points.size()), weight(points.size()), cx, cy, cz, radius, gap;
     std::vector<Index> owner(points.size());
+    PrismBounds slabs;
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t c = 0; c < nfc; ++c) {
       Partial& p = partial[nvc + c];
       const std::size_t end = std::min(nf, (c + 1) * face_chunk);
+      Index last_found = kNoFace;  // by the last sample searched alone
       for (std::size_t first = c * face_chunk, last; first < end; first = last) {
         // This triangle and the next when they share an edge (a quad, in most
         // meshes' order): their samples, each bounded, and their reach.
@@ -217,31 +282,44 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
         double reach = 0;
         for (std::size_t j = 0; j < m; ++j) reach = std::max(reach, (points[j] - g).norm() + std::sqrt(best[j]));
         ib.triangles_near(g, reach * (1 + 1e-9), near);
-        // Each candidate's bounding sphere (about its centroid): a lower bound
-        // on a point's distance to it, tested for all candidates at once
-        // with the point's bound; the exact distance for the few that pass.
-        const std::size_t nn = near.size();
-        cx.resize(nn), cy.resize(nn), cz.resize(nn), radius.resize(nn), gap.resize(nn);
-        for (std::size_t i = 0; i < nn; ++i) {
-          const Sphere& q = spheres[near[i]];
-          cx[i] = q.centre.x(), cy[i] = q.centre.y(), cz[i] = q.centre.z(), radius[i] = q.radius;
-        }
-        for (std::size_t j = 0; j < m; ++j) {
+        // Each candidate's bounding sphere (about its centroid), then its
+        // prism (PrismBounds): lower bounds on a point's distance to it; the
+        // exact distance for the few that pass both.
+        auto nearest = [&](std::size_t j, std::size_t nn) {
           double d2 = best[j], d = std::sqrt(d2);
-          const double px = points[j].x(), py = points[j].y(), pz = points[j].z();
-          const double *x0 = cx.data(), *y0 = cy.data(), *z0 = cz.data(), *r0 = radius.data();
-          double* out = gap.data();
-#pragma omp simd
-          for (std::size_t i = 0; i < nn; ++i) {
-            const double ex = px - x0[i], ey = py - y0[i], ez = pz - z0[i], r = r0[i] + d;
-            out[i] = ex * ex + ey * ey + ez * ez - r * r;  // > 0: farther than the bound
-          }
+          sphere_gaps(nn, cx.data(), cy.data(), cz.data(), radius.data(), points[j].x(), points[j].y(), points[j].z(),
+                      d, gap.data());
           for (std::size_t i = 0; i < nn; ++i) {
             if (gap[i] > 0 || (shared && near[i] == owner[j])) continue;  // its own: the bound already
+            if (slabs.farther(i, b, near[i], points[j], d)) continue;
             const double e2 = squared_distance(b, near[i], points[j]);
-            if (e2 < d2) d2 = e2;
+            if (e2 < d2) d2 = e2, d = std::sqrt(d2);
           }
           p.add(weight[j], d2);
+        };
+        auto candidates = [&] {
+          const std::size_t nn = near.size();
+          cx.resize(nn), cy.resize(nn), cz.resize(nn), radius.resize(nn), gap.resize(nn);
+          slabs.reset(nn);
+          for (std::size_t i = 0; i < nn; ++i) {
+            const Sphere& q = spheres[near[i]];
+            cx[i] = q.centre.x(), cy[i] = q.centre.y(), cz[i] = q.centre.z(), radius[i] = q.radius;
+          }
+          return nn;
+        };
+        if (near.size() <= kPairCandidates) {
+          const std::size_t nn = candidates();
+          for (std::size_t j = 0; j < m; ++j) nearest(j, nn);
+        } else {
+          // Surfaces far apart (bounds large against the triangles): the
+          // range around the pair holds too many; each sample is searched
+          // alone (the same exact minimum), bounded also by the triangle the
+          // last one found, most often as near as its own.
+          for (std::size_t j = 0; j < m; ++j) {
+            double d2 = best[j];
+            if (last_found != kNoFace) d2 = std::min(d2, squared_distance(b, last_found, points[j]));
+            p.add(weight[j], std::min(d2, ib.closest_squared_distance(points[j], std::sqrt(d2) * (1 + 1e-9), &last_found)));
+          }
         }
       }
     }

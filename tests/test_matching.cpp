@@ -6,6 +6,7 @@
 
 #include "surfaces.hpp"
 #include "tpdm/matching.hpp"
+#include <cmath>
 
 using namespace tpdm;
 
@@ -108,5 +109,25 @@ TEST(Matching, DistanceBoundsGiveTheSameAnswer) {
     EXPECT_EQ(bounded[i].face, plain[i].face);
     EXPECT_EQ(bounded[i].distance, plain[i].distance);
     EXPECT_EQ(bounded[i].bary, plain[i].bary);
+  }
+}
+
+TEST(Matching, ClosestSquaredDistanceIsTheSquareOfTheClosestPoints) {
+  // The same search: its square root is closest's distance, bit for bit, the
+  // face the same; nothing within the bound leaves the face alone.
+  const Mesh m = test::torus(2.0, 0.7, 30, 15);
+  const SurfaceIndex index(m);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-3, 3);
+  for (int k = 0; k < 200; ++k) {
+    const Vec3 p(u(rng), u(rng), u(rng));
+    const SurfacePoint sp = index.closest(p);
+    Index face = 0;
+    const double d2 = index.closest_squared_distance(p, std::numeric_limits<double>::infinity(), &face);
+    EXPECT_EQ(std::sqrt(d2), sp.distance);
+    EXPECT_EQ(face, sp.face);
+    Index untouched = 7;
+    EXPECT_TRUE(std::isinf(index.closest_squared_distance(p, 0.5 * sp.distance, &untouched)));
+    EXPECT_EQ(untouched, 7u);
   }
 }

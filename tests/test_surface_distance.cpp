@@ -106,6 +106,26 @@ TEST(SurfaceDistance, TheSameAsEverySampleSearchedAlone) {
     }
 }
 
+TEST(SurfaceDistance, SurfacesFarApartAreSearchedSampleBySample) {
+  // A fine plane against the same grid tilted and lifted by far more than its
+  // triangles: the range around a triangle pair holds hundreds of triangles,
+  // so each sample is searched alone; the same exact distances as ever.
+  const Mesh a = plane_patch(60, 0);
+  Mesh b = a;
+  for (Vec3& p : b.points) p.z() = 0.2 + 0.3 * p.x() + 0.05 * std::sin(9 * p.y());
+  SamplingOptions so;
+  so.samples_per_face = 2;
+  const SurfaceDistance d = surface_distance(a, b, so);
+  const SurfaceIndex ia(a), ib(b);
+  const OneSidedDistance ab = one_sided_distance(sample_surface(a, so), ib);
+  const OneSidedDistance ba = one_sided_distance(sample_surface(b, so), ia);
+  EXPECT_EQ(d.ab.hausdorff, ab.hausdorff);
+  EXPECT_EQ(d.ba.hausdorff, ba.hausdorff);
+  EXPECT_NEAR(d.ab.rms, ab.rms, 1e-12 * ab.rms);
+  EXPECT_NEAR(d.ba.rms, ba.rms, 1e-12 * ba.rms);
+  EXPECT_GT(d.ab.rms, 0.2);
+}
+
 TEST(SurfaceDistance, SameBitsForAnyThreadCount) {
   const Mesh a = test::torus(2.0, 0.7, 60, 25);
   NoiseOptions noise;

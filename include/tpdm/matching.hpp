@@ -55,6 +55,12 @@ class SurfaceIndex {
   SurfacePoint closest(const Vec3& p, double max_distance = std::numeric_limits<double>::infinity(),
                        Index prefer = kNoVertex) const;
 
+  // The squared distance of closest(p, max_distance), exact as computed
+  // (closest's distance is its square root), and its triangle into face
+  // where given; infinite (face untouched) when none is within.
+  double closest_squared_distance(const Vec3& p, double max_distance = std::numeric_limits<double>::infinity(),
+                                  Index* face = nullptr) const;
+
   // Every triangle that may come within `radius` of p (a superset: those
   // whose bounding box does, and the triangles paired with them), appended
   // to `out` after clearing it; all of them for an infinite radius.
@@ -63,6 +69,8 @@ class SurfaceIndex {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  // The search of closest: the squared distance found (infinite: none), and the point into out.
+  double search(const Vec3& p, double max_distance, Index prefer, SurfacePoint& out) const;
 };
 
 // Projects every point whose `active` flag is set (all when active is empty),
