@@ -282,10 +282,29 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
         double reach = 0;
         for (std::size_t j = 0; j < m; ++j) reach = std::max(reach, (points[j] - g).norm() + std::sqrt(best[j]));
         ib.triangles_near(g, reach * (1 + 1e-9), near);
+        if (near.size() > kPairCandidates) {
+          // Surfaces far apart (bounds large against the triangles): the
+          // range around the pair holds too many; each sample is searched
+          // alone (the same exact minimum), bounded also by the triangle the
+          // last one found, most often as near as its own.
+          for (std::size_t j = 0; j < m; ++j) {
+            double d2 = best[j];
+            if (last_found != kNoFace) d2 = std::min(d2, squared_distance(b, last_found, points[j]));
+            p.add(weight[j], std::min(d2, ib.closest_squared_distance(points[j], std::sqrt(d2) * (1 + 1e-9), &last_found)));
+          }
+          continue;
+        }
         // Each candidate's bounding sphere (about its centroid), then its
         // prism (PrismBounds): lower bounds on a point's distance to it; the
         // exact distance for the few that pass both.
-        auto nearest = [&](std::size_t j, std::size_t nn) {
+        const std::size_t nn = near.size();
+        cx.resize(nn), cy.resize(nn), cz.resize(nn), radius.resize(nn), gap.resize(nn);
+        slabs.reset(nn);
+        for (std::size_t i = 0; i < nn; ++i) {
+          const Sphere& q = spheres[near[i]];
+          cx[i] = q.centre.x(), cy[i] = q.centre.y(), cz[i] = q.centre.z(), radius[i] = q.radius;
+        }
+        for (std::size_t j = 0; j < m; ++j) {
           double d2 = best[j], d = std::sqrt(d2);
           sphere_gaps(nn, cx.data(), cy.data(), cz.data(), radius.data(), points[j].x(), points[j].y(), points[j].z(),
                       d, gap.data());
@@ -296,30 +315,6 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
             if (e2 < d2) d2 = e2, d = std::sqrt(d2);
           }
           p.add(weight[j], d2);
-        };
-        auto candidates = [&] {
-          const std::size_t nn = near.size();
-          cx.resize(nn), cy.resize(nn), cz.resize(nn), radius.resize(nn), gap.resize(nn);
-          slabs.reset(nn);
-          for (std::size_t i = 0; i < nn; ++i) {
-            const Sphere& q = spheres[near[i]];
-            cx[i] = q.centre.x(), cy[i] = q.centre.y(), cz[i] = q.centre.z(), radius[i] = q.radius;
-          }
-          return nn;
-        };
-        if (near.size() <= kPairCandidates) {
-          const std::size_t nn = candidates();
-          for (std::size_t j = 0; j < m; ++j) nearest(j, nn);
-        } else {
-          // Surfaces far apart (bounds large against the triangles): the
-          // range around the pair holds too many; each sample is searched
-          // alone (the same exact minimum), bounded also by the triangle the
-          // last one found, most often as near as its own.
-          for (std::size_t j = 0; j < m; ++j) {
-            double d2 = best[j];
-            if (last_found != kNoFace) d2 = std::min(d2, squared_distance(b, last_found, points[j]));
-            p.add(weight[j], std::min(d2, ib.closest_squared_distance(points[j], std::sqrt(d2) * (1 + 1e-9), &last_found)));
-          }
         }
       }
     }

@@ -52,11 +52,8 @@ TEST(BallWalk, BallInsideTheOneRingMatchesEquationOneByHand) {
   EXPECT_LT((b.tensor - expected).norm(), 1e-12 * expected.norm());
 }
 
-// Eq. 1 evaluated directly: the walked set (vertices inside the sphere,
-// connected to v through such vertices), every edge that touches it clipped
-// to the ball, every triangle that touches it clipped to the ball.
-BallTensor ball_by_brute_force(const Mesh& m, const Adjacency& adj, Index v, double r) {
-  const Vec3 c = m.points[v];
+// The vertices that the walk from v reaches inside the sphere (through such vertices).
+std::vector<char> walked(const Mesh& m, const Adjacency& adj, Index v, double r) {
   std::vector<char> in(m.points.size(), 0);
   std::vector<Index> stack{v};
   in[v] = 1;
@@ -64,11 +61,20 @@ BallTensor ball_by_brute_force(const Mesh& m, const Adjacency& adj, Index v, dou
     const Index u = stack.back();
     stack.pop_back();
     for (Index w : adj.neighbours(u))
-      if (!in[w] && (m.points[w] - c).squaredNorm() <= r * r) {
+      if (!in[w] && (m.points[w] - m.points[v]).squaredNorm() <= r * r) {
         in[w] = 1;
         stack.push_back(w);
       }
   }
+  return in;
+}
+
+// Eq. 1 evaluated directly: the walked set (vertices inside the sphere,
+// connected to v through such vertices), every edge that touches it clipped
+// to the ball, every triangle that touches it clipped to the ball.
+BallTensor ball_by_brute_force(const Mesh& m, const Adjacency& adj, Index v, double r) {
+  const Vec3 c = m.points[v];
+  const std::vector<char> in = walked(m, adj, v, r);
   const std::vector<double> beta = dihedral_angles(m, adj);
   BallTensor b;
   for (std::size_t e = 0; e < adj.edge_count(); ++e) {
@@ -134,23 +140,6 @@ Mesh fan(int n, double h, double lift = 0) {
   for (int k = 0; k < n; ++k)
     m.triangles.push_back({0, static_cast<Index>(1 + k), static_cast<Index>(1 + (k + 1) % n)});
   return m;
-}
-
-// The vertices that the walk from v reaches inside the sphere (through such vertices).
-std::vector<char> walked(const Mesh& m, const Adjacency& adj, Index v, double r) {
-  std::vector<char> in(m.points.size(), 0);
-  std::vector<Index> stack{v};
-  in[v] = 1;
-  while (!stack.empty()) {
-    const Index u = stack.back();
-    stack.pop_back();
-    for (Index w : adj.neighbours(u))
-      if (!in[w] && (m.points[w] - m.points[v]).squaredNorm() <= r * r) {
-        in[w] = 1;
-        stack.push_back(w);
-      }
-  }
-  return in;
 }
 
 }  // namespace
