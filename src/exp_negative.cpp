@@ -15,6 +15,8 @@ using Double2 = double __attribute__((vector_size(16)));
 using Int2 = std::int64_t __attribute__((vector_size(16)));
 using Double4 = double __attribute__((vector_size(32)));
 using Int4 = std::int64_t __attribute__((vector_size(32)));
+using Double8 = double __attribute__((vector_size(64)));
+using Int8 = std::int64_t __attribute__((vector_size(64)));
 
 // x = k ln2 + r, |r| <= ln2/2 (Cody and Waite's two-part ln2); exp(r) by its
 // Taylor series to r^13 / 13! (truncation below 4e-18), Estrin's scheme; times 2^k.
@@ -61,22 +63,34 @@ __attribute__((always_inline)) inline void exp_negative_array(double* x, std::si
 
 // Not TPDM_CLONES (clones.hpp): a clone compiles the same code for each
 // target, and four-lane vectors in the baseline clone cost twice two-lane
-// ones; so two functions, chosen once at start-up.
+// ones; so one function per width, chosen once at start-up.
 #if defined(__x86_64__) && defined(__GNUC__)
 __attribute__((target("avx2"))) void exp_negative_avx2(double* x, std::size_t n) {
   exp_negative_array<Double4, Int4>(x, n);
 }
-const bool has_avx2 = [] {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") != 0;
-}();
+__attribute__((target("avx512f"))) void exp_negative_avx512(double* x, std::size_t n) {
+  exp_negative_array<Double8, Int8>(x, n);
+}
 #endif
+const int lanes = [] {
+#if defined(__x86_64__) && defined(__GNUC__)
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") ? 8 : __builtin_cpu_supports("avx2") ? 4 : 2;
+#else
+  return 2;
+#endif
+}();
 
 }  // namespace
 
-void exp_negative(double* x, std::size_t n) {
+void exp_negative(double* x, std::size_t n) { exp_negative(x, n, lanes); }
+
+int exp_negative_lanes() { return lanes; }
+
+void exp_negative(double* x, std::size_t n, int width) {
 #if defined(__x86_64__) && defined(__GNUC__)
-  if (has_avx2) return exp_negative_avx2(x, n);
+  if (width == 8 && lanes == 8) return exp_negative_avx512(x, n);
+  if (width >= 4 && lanes >= 4) return exp_negative_avx2(x, n);
 #endif
   exp_negative_array<Double2, Int2>(x, n);
 }

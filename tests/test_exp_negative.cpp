@@ -1,6 +1,6 @@
 // The vectorised exp(-x) (src/exp_negative.cpp): within 3 ulp of std::exp
 // over the range MSDM2's weights use and beyond, 1 at 0, 0 past exp(-708),
-// every length of array (the vectors' tails).
+// every length of array (the vectors' tails), the same bits in every width.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,4 +45,20 @@ TEST(ExpNegative, EveryLengthTheSameBitsAndNothingBeyondIt) {
     EXPECT_EQ(x[n], -7.0);
     EXPECT_EQ(x[n + 2], -7.0);
   }
+}
+
+TEST(ExpNegative, EveryVectorWidthGivesTheSameBits) {
+  std::vector<double> x;
+  for (int i = 0; i <= 100003; ++i) x.push_back(710.0 * i / 100003 + 1e-9 * (i % 13));
+  std::vector<double> two = x;
+  tpdm::detail::exp_negative(two.data(), two.size(), 2);
+  for (int width : {4, 8}) {
+    if (width > tpdm::detail::exp_negative_lanes()) continue;  // not on this processor
+    std::vector<double> y = x;
+    tpdm::detail::exp_negative(y.data(), y.size(), width);
+    for (std::size_t i = 0; i < x.size(); ++i) ASSERT_EQ(y[i], two[i]) << "width " << width << ", x = " << x[i];
+  }
+  std::vector<double> y = x;
+  exp_negative(y.data(), y.size());  // the processor's own width
+  EXPECT_EQ(y, two);
 }
