@@ -74,67 +74,92 @@ namespace {
 struct Walk {
   std::vector<std::uint32_t> stamp;
   std::uint32_t mark = 0;
+  // The buffers below only grow (room()); the walk keeps its counts.
   std::vector<Index> stack;
   std::vector<Index> vertex;                  // the vertices reached
   std::vector<double> d1, d2;                 // their squared distances to the centre, and their matches' to its match
   std::vector<std::size_t> vertex_end;        // per scale, the end of its vertices (they are a prefix)
   std::vector<std::array<Index, 2>> crossing; // per scale, the edges that leave its ball
   std::vector<std::size_t> crossing_end;
-  std::vector<std::array<Index, 2>> pending;  // the edges that left the last ball
   std::vector<double> qa, qb, qc, s;          // per crossing, its quadratic and where it crosses
   std::vector<double> w1, w2, c1, c2;         // per scale and sample, the weights and the values
 };
 
+// Room for `more` entries after the first `used` of v (a walk's buffers only grow).
+template <class T>
+inline void room(std::vector<T>& v, std::size_t used, std::size_t more) {
+  if (used + more > v.size()) [[unlikely]] v.resize(2 * (used + more));
+}
+
 void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match, std::span<const double> radii,
                 Index c, Walk& k) {
   if (++k.mark == 0) std::fill(k.stamp.begin(), k.stamp.end(), 0), k.mark = 1;
-  const Vec3& o = mesh.points[c];
-  const Vec3& oc = match.nearest[c];
-  k.vertex.assign(1, c);
-  k.d1.assign(1, 0.0);
-  k.d2.assign(1, 0.0);
+  const std::uint32_t mark = k.mark;
+  std::uint32_t* const stamp = k.stamp.data();
+  const Vec3* const points = mesh.points.data();
+  const Index* const ring_vertex = adj.ring_vertex.data();
+  const Index* const ring_offset = adj.ring_offset.data();
+  const Vec3 o = points[c];
+  room(k.vertex, 0, 1), room(k.d1, 0, 1), room(k.stack, 0, 1);
+  k.vertex[0] = c, k.d1[0] = 0.0;
+  std::size_t nv = 1, nc = 0;  // the vertices and crossings so far
   k.vertex_end.clear();
-  k.crossing.clear();
   k.crossing_end.clear();
-  k.stamp[c] = k.mark;
-  // The edge v -> w: a sample if w is inside the ball, else a crossing (and
-  // an edge of zero length, as MEPP2).
-  auto edge = [&](Index v, Index w, double r2) __attribute__((always_inline)) {
-    const Vec3& q = mesh.points[w];
-    const double dw = (q - o).squaredNorm();
-    if (dw < r2 && q != mesh.points[v]) {
-      k.stamp[w] = k.mark;
-      k.stack.push_back(w);
-      k.vertex.push_back(w);
-      k.d1.push_back(dw);
-      k.d2.push_back((match.nearest[w] - oc).squaredNorm());
-    } else {
-      k.crossing.push_back({v, w});
-    }
-  };
+  stamp[c] = mark;
   std::size_t left = 0, left_end = 0;  // the crossings of the last scale
   for (std::size_t scale = 0; scale < radii.size(); ++scale) {
     const double r2 = radii[scale] * radii[scale];
-    if (scale == 0) k.stack.assign(1, c);
+    std::size_t sp = 0;
+    if (scale == 0) k.stack[0] = c, sp = 1;
+    room(k.vertex, nv, left_end - left), room(k.d1, nv, left_end - left), room(k.stack, 0, left_end - left);
+    room(k.crossing, nc, left_end - left);
+    Index* vertex = k.vertex.data();
+    double* d1 = k.d1.data();
+    Index* stack = k.stack.data();
+    std::array<Index, 2>* crossing = k.crossing.data();
+    // The edge v -> w: a sample if w is inside the ball, else a crossing (and
+    // an edge of zero length, as MEPP2).
+    auto edge = [&](Index v, Index w, const Vec3& p) __attribute__((always_inline)) {
+      const Vec3& q = points[w];
+      const double dw = (q - o).squaredNorm();
+      if (dw < r2 && q != p) {
+        stamp[w] = mark;
+        stack[sp++] = w;
+        vertex[nv] = w, d1[nv++] = dw;
+      } else {
+        crossing[nc++] = {v, w};
+      }
+    };
     for (std::size_t j = left; j < left_end; ++j) {
-      const auto e = k.crossing[j];  // an edge that left the smaller ball
-      if (k.stamp[e[1]] != k.mark) edge(e[0], e[1], r2);
+      const auto e = crossing[j];  // an edge that left the smaller ball
+      if (stamp[e[1]] != mark) edge(e[0], e[1], points[e[0]]);
     }
-    while (!k.stack.empty()) {
-      const Index v = k.stack.back();
-      k.stack.pop_back();
-      const Vec3& p = mesh.points[v];
+    while (sp > 0) {
+      const Index v = stack[--sp];
+      const Index* w = ring_vertex + ring_offset[v];
+      const Index* const w_end = ring_vertex + ring_offset[v + 1];
+      const std::size_t degree = w_end - w;
+      if (nv + degree > k.vertex.size() || sp + degree > k.stack.size() || nc + degree > k.crossing.size()) [[unlikely]] {
+        room(k.vertex, nv, degree), room(k.d1, nv, degree), room(k.stack, sp, degree), room(k.crossing, nc, degree);
+        vertex = k.vertex.data(), d1 = k.d1.data(), stack = k.stack.data(), crossing = k.crossing.data();
+      }
+      const Vec3 p = points[v];
       const Vec3 u = p - o;
-      for (Index w : adj.neighbours(v)) {
-        if (k.stamp[w] == k.mark) continue;  // already a sample (and inside: its edges give none)
-        if (v != c && !((mesh.points[w] - p).dot(u) > 0)) continue;  // leads back towards the centre
-        edge(v, w, r2);
+      for (; w < w_end; ++w) {
+        if (stamp[*w] == mark) continue;  // already a sample (and inside: its edges give none)
+        if (v != c && !((points[*w] - p).dot(u) > 0)) continue;  // leads back towards the centre
+        edge(v, *w, p);
       }
     }
-    left = left_end, left_end = k.crossing.size();
-    k.vertex_end.push_back(k.vertex.size());
-    k.crossing_end.push_back(k.crossing.size());
+    left = left_end, left_end = nc;
+    k.vertex_end.push_back(nv);
+    k.crossing_end.push_back(nc);
   }
+  // The matches' squared distances, once the vertices are known.
+  room(k.d2, 0, nv);
+  const Vec3 oc = match.nearest[c];
+  const Vec3* const nearest = match.nearest.data();
+  for (std::size_t j = 0; j < nv; ++j) k.d2[j] = (nearest[k.vertex[j]] - oc).squaredNorm();
 }
 
 // Where each crossing leaves its ball: the root t of |p + t e - o| = r, as
@@ -142,7 +167,7 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
 // a miss or a negative t leave the edge whole (1); a t below 1e-16 is 0.01.
 // Vectorised: the square roots and divisions of every crossing at once.
 void crossing_points(const Mesh& mesh, Index c, std::span<const double> radii, Walk& k) {
-  const std::size_t m = k.crossing.size();
+  const std::size_t m = k.crossing_end.back();
   k.qa.resize(m), k.qb.resize(m), k.qc.resize(m), k.s.resize(m);
   const Vec3& o = mesh.points[c];
   for (std::size_t i = 0, j = 0; i < radii.size(); ++i) {
