@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "clones.hpp"
 #include "exp_negative.hpp"
 #include "msdm2_stages.hpp"
 
@@ -162,6 +163,18 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
   for (std::size_t j = 0; j < nv; ++j) k.d2[j] = (nearest[k.vertex[j]] - oc).squaredNorm();
 }
 
+// The roots of crossing_points, in vector registers (clones.hpp: the same
+// bits in every clone, square roots and divisions being exact to the last bit).
+TPDM_CLONES void crossing_roots(const double* qa, const double* qb, const double* qc, double* s, std::size_t m) {
+#pragma omp simd
+  for (std::size_t j = 0; j < m; ++j) {
+    const double a = qa[j], b = qb[j], delta = b * b - 4 * a * qc[j];
+    const double t = (-b + std::sqrt(delta >= 0 ? delta : 0.0)) / (a != 0 ? 2 * a : 1.0);
+    const double clipped = t < 1e-16 ? 0.01 : (t < 1 ? t : 1.0);  // 1: the end lies on the sphere
+    s[j] = (a == 0 || delta < 0 || t < 0) ? 1.0 : clipped;
+  }
+}
+
 // Where each crossing leaves its ball: the root t of |p + t e - o| = r, as
 // MEPP2's clip of the statistics walk (sphere_clip_vector_msdm2): a zero edge,
 // a miss or a negative t leave the edge whole (1); a t below 1e-16 is 0.01.
@@ -178,15 +191,7 @@ void crossing_points(const Mesh& mesh, Index c, std::span<const double> radii, W
       k.qa[j] = e.squaredNorm(), k.qb[j] = 2 * e.dot(u), k.qc[j] = u.squaredNorm() - r2;
     }
   }
-  const double *qa = k.qa.data(), *qb = k.qb.data(), *qc = k.qc.data();
-  double* s = k.s.data();
-#pragma omp simd
-  for (std::size_t j = 0; j < m; ++j) {
-    const double a = qa[j], b = qb[j], delta = b * b - 4 * a * qc[j];
-    const double t = (-b + std::sqrt(delta >= 0 ? delta : 0.0)) / (a != 0 ? 2 * a : 1.0);
-    const double clipped = t < 1e-16 ? 0.01 : (t < 1 ? t : 1.0);  // 1: the end lies on the sphere
-    s[j] = (a == 0 || delta < 0 || t < 0) ? 1.0 : clipped;
-  }
+  crossing_roots(k.qa.data(), k.qb.data(), k.qc.data(), k.s.data(), m);
 }
 
 }  // namespace
