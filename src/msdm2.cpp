@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
+#include <optional>
 
 #include "msdm2_stages.hpp"
 #include "ordered_sum.hpp"
@@ -33,16 +35,24 @@ double largest_side(const Mesh& m) {
   return (b.max - b.min).maxCoeff();
 }
 
-// What a mesh needs, computed once: its connectivity, the index of its
-// triangles, and its curvatures at each set of radii asked for.
+// What a mesh needs, computed once: its connectivity (or that of another
+// mesh of the same triangles), the index of its triangles (when it is a
+// direction's target), and its curvatures at each set of radii asked for.
 struct Prepared {
   const Mesh& mesh;
-  Adjacency adjacency;
-  SurfaceIndex index;
+  std::optional<Adjacency> own;
+  const Adjacency& adjacency;
+  std::unique_ptr<SurfaceIndex> index_;
   std::vector<std::uint8_t> used;
   using Radii = std::pair<std::vector<double>, double>;  // the radii and the unit
   std::map<Radii, std::vector<std::vector<double>>> curvature;
-  explicit Prepared(const Mesh& m) : mesh(m), adjacency(build_adjacency(m)), index(m), used(referenced_vertices(m)) {}
+  explicit Prepared(const Mesh& m) : mesh(m), own(build_adjacency(m)), adjacency(*own), used(referenced_vertices(m)) {}
+  Prepared(const Mesh& m, const Adjacency& shared) : mesh(m), adjacency(shared), used(referenced_vertices(m)) {}
+  Prepared(const Prepared&) = delete;  // `adjacency` may refer to `own`
+  const SurfaceIndex& index() {
+    if (!index_) index_ = std::make_unique<SurfaceIndex>(mesh);
+    return *index_;
+  }
   const std::vector<std::vector<double>>& curvature_at(const std::vector<double>& radii, double unit) {
     auto it = curvature.find({radii, unit});
     if (it == curvature.end())
@@ -56,7 +66,7 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
   Msdm2Direction d;
   d.largest_side = largest_side(s.mesh);
   if (!(d.largest_side > 0)) throw Error(ErrorCode::bad_input, "MSDM2: the mesh is flat along every axis (no extent)");
-  const detail::Msdm2Match match = detail::msdm2_match(s.mesh, t.mesh, t.index, o.barycentric);
+  const detail::Msdm2Match match = detail::msdm2_match(s.mesh, t.mesh, t.index(), o.barycentric);
   d.local.assign(n, 0.0);
   std::vector<double> curvature_radii, radii;
   for (int i = 0; i < o.scales; ++i) {
@@ -99,14 +109,16 @@ void check_meshes(const Mesh& a, const Mesh& b) {
 Msdm2Direction msdm2_direction(const Mesh& sampled, const Mesh& target, const Msdm2Options& o) {
   validate(o);
   check_meshes(sampled, target);
-  Prepared s(sampled), t(target);
+  Prepared s(sampled);
+  Prepared t = same_connectivity(sampled, target) ? Prepared(target, s.adjacency) : Prepared(target);
   return direction(s, t, o);
 }
 
 Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Options& o) {
   validate(o);
   check_meshes(reference, distorted);
-  Prepared r(reference), d(distorted);
+  Prepared r(reference);
+  Prepared d = same_connectivity(reference, distorted) ? Prepared(distorted, r.adjacency) : Prepared(distorted);
   Msdm2Direction forward = direction(d, r, o);
   Msdm2Result out;
   out.msdm2 = forward.msdm2;
