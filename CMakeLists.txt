@@ -69,6 +69,7 @@ add_library(tpdm
   src/fmpd_roughness.cpp
   src/exp_negative.cpp
   src/msdm2.cpp
+  src/pair_structures.cpp
   src/msdm2_curvature.cpp
   src/msdm2_statistics.cpp
   src/render.cpp

@@ -7,8 +7,10 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <optional>
 
 #include "csv.hpp"
+#include "pair_structures.hpp"
 #include "tpdm/error.hpp"
 #include "tpdm/io.hpp"
 #include "tpdm/mesh.hpp"
@@ -108,10 +110,15 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
     if (!r.tpdm->distance.empty()) r.distance_summary = summarize(r.tpdm->distance, used);
     add_unique(r.warnings, r.tpdm->warnings);
   }
-  if (wants(o.metrics, MetricKind::hausdorff) || wants(o.metrics, MetricKind::rms))
-    r.distances = surface_distance(reference, distorted, o.sampling);
-  if (wants(o.metrics, MetricKind::msdm2)) r.msdm2 = msdm2(reference, distorted, o.msdm2);
-  if (wants(o.metrics, MetricKind::fmpd)) r.fmpd = fmpd(reference, distorted, o.fmpd);
+  // The connectivity and the triangle indices, built once for the metrics below.
+  const bool distances = wants(o.metrics, MetricKind::hausdorff) || wants(o.metrics, MetricKind::rms);
+  const bool msdm2 = wants(o.metrics, MetricKind::msdm2), fmpd = wants(o.metrics, MetricKind::fmpd);
+  std::optional<detail::PairStructures> structures;
+  if (int(distances) + int(msdm2) + int(fmpd) > 1) structures.emplace(reference, distorted);
+  detail::PairStructures* shared = structures ? &*structures : nullptr;
+  if (distances) r.distances = detail::surface_distance(reference, distorted, o.sampling, shared);
+  if (msdm2) r.msdm2 = detail::msdm2(reference, distorted, o.msdm2, shared);
+  if (fmpd) r.fmpd = detail::fmpd(reference, distorted, o.fmpd, shared);
   r.seconds = since(start);
   return r;
 }

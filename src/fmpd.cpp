@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ordered_sum.hpp"
+#include "pair_structures.hpp"
 #include "tpdm/error.hpp"
 
 namespace tpdm {
@@ -41,8 +42,21 @@ FmpdResult fmpd(const FmpdRoughness& a, const FmpdRoughness& b, const FmpdOption
 }
 
 FmpdResult fmpd(const Mesh& reference, const Mesh& distorted, const FmpdOptions& o) {
-  validate(o);
-  return fmpd(fmpd_roughness(reference, o), fmpd_roughness(distorted, o), o);
+  return detail::fmpd(reference, distorted, o, nullptr);
 }
+
+namespace detail {
+
+FmpdResult fmpd(const Mesh& reference, const Mesh& distorted, const FmpdOptions& o, PairStructures* shared) {
+  validate(o);
+  auto roughness = [&](const Mesh& m) {
+    const Adjacency* adjacency = shared ? shared->adjacency(m) : nullptr;
+    return adjacency ? fmpd_roughness(m, *adjacency, o) : fmpd_roughness(m, o);
+  };
+  const FmpdRoughness a = roughness(reference), b = roughness(distorted);
+  return tpdm::fmpd(a, b, o);
+}
+
+}  // namespace detail
 
 }  // namespace tpdm

@@ -7,9 +7,9 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <optional>
 
 #include "msdm2_stages.hpp"
+#include "pair_structures.hpp"
 #include "ordered_sum.hpp"
 #include "tpdm/error.hpp"
 
@@ -35,28 +35,22 @@ double largest_side(const Mesh& m) {
   return (b.max - b.min).maxCoeff();
 }
 
-// What a mesh needs, computed once: its connectivity (or that of another
-// mesh of the same triangles), the index of its triangles (when it is a
-// direction's target), and its curvatures at each set of radii asked for.
+// What a mesh needs, computed once: its connectivity and triangle index
+// (from the pair's structures, shared with the other mesh and the other
+// metrics), and its curvatures at each set of radii asked for.
 struct Prepared {
   const Mesh& mesh;
-  std::optional<Adjacency> own;
-  const Adjacency& adjacency;
-  std::unique_ptr<SurfaceIndex> index_;
+  detail::PairStructures& structures;
   std::vector<std::uint8_t> used;
   using Radii = std::pair<std::vector<double>, double>;  // the radii and the unit
   std::map<Radii, std::vector<std::vector<double>>> curvature;
-  explicit Prepared(const Mesh& m) : mesh(m), own(build_adjacency(m)), adjacency(*own), used(referenced_vertices(m)) {}
-  Prepared(const Mesh& m, const Adjacency& shared) : mesh(m), adjacency(shared), used(referenced_vertices(m)) {}
-  Prepared(const Prepared&) = delete;  // `adjacency` may refer to `own`
-  const SurfaceIndex& index() {
-    if (!index_) index_ = std::make_unique<SurfaceIndex>(mesh);
-    return *index_;
-  }
+  Prepared(const Mesh& m, detail::PairStructures& s) : mesh(m), structures(s), used(referenced_vertices(m)) {}
+  const Adjacency& adjacency() { return *structures.adjacency(mesh); }
+  const SurfaceIndex& index() { return *structures.index(mesh); }  // only a direction's target needs it
   const std::vector<std::vector<double>>& curvature_at(const std::vector<double>& radii, double unit) {
     auto it = curvature.find({radii, unit});
     if (it == curvature.end())
-      it = curvature.emplace(Radii{radii, unit}, detail::msdm2_curvature(mesh, adjacency, radii, unit)).first;
+      it = curvature.emplace(Radii{radii, unit}, detail::msdm2_curvature(mesh, adjacency(), radii, unit)).first;
     return it->second;
   }
 };
@@ -88,7 +82,7 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
       values[v * stride + o.scales + i] = w[0] * ct[i][f[0]] + w[1] * ct[i][f[1]] + w[2] * ct[i][f[2]];
     }
   }
-  detail::msdm2_add_scales(s.mesh, s.adjacency, s.used, values, match, radii, o.structure_weight, d.local);
+  detail::msdm2_add_scales(s.mesh, s.adjacency(), s.used, values, match, radii, o.structure_weight, d.local);
   for (double& x : d.local) x /= o.scales;
   const double p = o.pooling_exponent;
   const std::size_t count = ordered_sum(n, std::size_t{0}, [&](std::size_t& c, std::size_t v) { c += s.used[v]; });
@@ -109,16 +103,24 @@ void check_meshes(const Mesh& a, const Mesh& b) {
 Msdm2Direction msdm2_direction(const Mesh& sampled, const Mesh& target, const Msdm2Options& o) {
   validate(o);
   check_meshes(sampled, target);
-  Prepared s(sampled);
-  Prepared t = same_connectivity(sampled, target) ? Prepared(target, s.adjacency) : Prepared(target);
+  detail::PairStructures structures(sampled, target);
+  Prepared s(sampled, structures), t(target, structures);
   return direction(s, t, o);
 }
 
 Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Options& o) {
+  return detail::msdm2(reference, distorted, o, nullptr);
+}
+
+namespace detail {
+
+Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Options& o, PairStructures* shared) {
   validate(o);
   check_meshes(reference, distorted);
-  Prepared r(reference);
-  Prepared d = same_connectivity(reference, distorted) ? Prepared(distorted, r.adjacency) : Prepared(distorted);
+  std::unique_ptr<PairStructures> own;
+  if (!shared || !shared->holds(reference) || !shared->holds(distorted))
+    own = std::make_unique<PairStructures>(reference, distorted), shared = own.get();
+  Prepared r(reference, *shared), d(distorted, *shared);
   Msdm2Direction forward = direction(d, r, o);
   Msdm2Result out;
   out.msdm2 = forward.msdm2;
@@ -133,5 +135,7 @@ Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Optio
   out.local_reverse = std::move(back.local);
   return out;
 }
+
+}  // namespace detail
 
 }  // namespace tpdm

@@ -10,6 +10,7 @@
 #include "clones.hpp"
 #include "closest_point.hpp"
 #include "counter_random.hpp"
+#include "pair_structures.hpp"
 #include "scaling.hpp"
 
 namespace tpdm {
@@ -334,7 +335,14 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
 
 }  // namespace
 
-SurfaceDistance surface_distance(const Mesh& a_in, const Mesh& b_in, const SamplingOptions& o) {
+SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const SamplingOptions& o) {
+  return detail::surface_distance(a, b, o, nullptr);
+}
+
+namespace detail {
+
+SurfaceDistance surface_distance(const Mesh& a_in, const Mesh& b_in, const SamplingOptions& o,
+                                 PairStructures* structures) {
   if (o.samples_per_face < 0) throw Error(ErrorCode::usage, "invalid option: samples per face must be >= 0");
   Mesh ca, cb;
   const Mesh& a = surface_of(a_in, ca);
@@ -342,7 +350,7 @@ SurfaceDistance surface_distance(const Mesh& a_in, const Mesh& b_in, const Sampl
   // Far from unit size: on copies scaled by 2^-k (exact), lengths scaled back.
   if (const int k = detail::normalising_exponent(a); k != 0) {
     detail::check_relative_size(b, k);
-    SurfaceDistance r = surface_distance(detail::scaled(a, k), detail::scaled(b, k), o);
+    SurfaceDistance r = surface_distance(scaled(a, k), scaled(b, k), o, nullptr);
     for (OneSidedDistance* d : {&r.ab, &r.ba}) {
       d->hausdorff = std::ldexp(d->hausdorff, k);
       d->rms = std::ldexp(d->rms, k);
@@ -353,15 +361,17 @@ SurfaceDistance surface_distance(const Mesh& a_in, const Mesh& b_in, const Sampl
     return r;
   }
   SurfaceDistance r;
-  const bool shared = same_connectivity(a, b);
-  {
-    const SurfaceIndex ib(b);
-    r.ab = one_sided(a, b, ib, o, shared);
-  }
-  {
-    const SurfaceIndex ia(a);
-    r.ba = one_sided(b, a, ia, o, shared);
-  }
+  const bool same = same_connectivity(a, b);
+  // Each index from the pair's structures, else built for its side alone
+  // (one at a time: they are the largest arrays).
+  auto side = [&](const Mesh& from, const Mesh& to) {
+    if (const SurfaceIndex* index = structures ? structures->index(to) : nullptr)
+      return one_sided(from, to, *index, o, same);
+    const SurfaceIndex index(to);
+    return one_sided(from, to, index, o, same);
+  };
+  r.ab = side(a, b);
+  r.ba = side(b, a);
   r.hausdorff = std::max(r.ab.hausdorff, r.ba.hausdorff);
   const double wa = r.ab.weight, wb = r.ba.weight;
   r.rms = wa + wb > 0 ? std::sqrt((wa * r.ab.rms * r.ab.rms + wb * r.ba.rms * r.ba.rms) / (wa + wb)) : 0.0;
@@ -369,6 +379,8 @@ SurfaceDistance surface_distance(const Mesh& a_in, const Mesh& b_in, const Sampl
   r.diagonal = bounding_box(a).diagonal();
   return r;
 }
+
+}  // namespace detail
 
 std::vector<double> vertex_distances(const Mesh& from, const Mesh& to_in) {
   Mesh copy;

@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "tpdm/adjacency.hpp"
 #include "tpdm/mesh.hpp"
 
 namespace tpdm {
@@ -38,6 +39,8 @@ struct FmpdRoughness {
 
 // Linear and parallel; the same for any thread count.
 FmpdRoughness fmpd_roughness(const Mesh& mesh, const FmpdOptions& options = {});
+// The same with the mesh's connectivity built already (build_adjacency).
+FmpdRoughness fmpd_roughness(const Mesh& mesh, const Adjacency& adjacency, const FmpdOptions& options = {});
 
 struct FmpdResult {
   double fmpd = 0;                      // min(1, c |R1 - R2|), in [0, 1]

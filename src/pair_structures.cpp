@@ -1,0 +1,34 @@
+// A pair's shared connectivity and triangle indices (pair_structures.hpp).
+#include "pair_structures.hpp"
+
+namespace tpdm::detail {
+
+PairStructures::PairStructures(const Mesh& a, const Mesh& b)
+    : sides_{Side{&a, nullptr, nullptr}, Side{&b, nullptr, nullptr}}, same_triangles_(same_connectivity(a, b)) {}
+
+PairStructures::Side* PairStructures::side(const Mesh& m) {
+  for (Side& s : sides_)
+    if (s.mesh == &m) return &s;
+  return nullptr;
+}
+
+const Adjacency* PairStructures::adjacency(const Mesh& m) {
+  Side* s = side(m);
+  if (!s) return nullptr;
+  if (!s->adjacency) {
+    Side& other = sides_[s == &sides_[0] ? 1 : 0];
+    s->adjacency = same_triangles_ && other.adjacency ? other.adjacency
+                                                      : std::make_shared<const Adjacency>(build_adjacency(m));
+    if (same_triangles_) other.adjacency = s->adjacency;
+  }
+  return s->adjacency.get();
+}
+
+const SurfaceIndex* PairStructures::index(const Mesh& m) {
+  Side* s = side(m);
+  if (!s) return nullptr;
+  if (!s->index) s->index = std::make_unique<const SurfaceIndex>(m);
+  return s->index.get();
+}
+
+}  // namespace tpdm::detail

@@ -1,0 +1,47 @@
+// What the metrics of one pair build of its two meshes, built once, on first
+// use, and shared by every metric of the pair (compare_pair: MSDM2, FMPD,
+// Hausdorff and RMS): each mesh's connectivity, one for both when they have
+// the same triangles, and each mesh's triangle index. It answers only for the
+// two meshes it was made with; for any other mesh (a metric's own scaled or
+// cleaned copy) it has nothing, and the metric builds its own.
+#pragma once
+
+#include <memory>
+
+#include "tpdm/adjacency.hpp"
+#include "tpdm/fmpd.hpp"
+#include "tpdm/matching.hpp"
+#include "tpdm/mesh.hpp"
+#include "tpdm/msdm2.hpp"
+#include "tpdm/surface_distance.hpp"
+
+namespace tpdm::detail {
+
+class PairStructures {
+ public:
+  PairStructures(const Mesh& a, const Mesh& b);
+  PairStructures(const PairStructures&) = delete;
+  PairStructures& operator=(const PairStructures&) = delete;
+  bool holds(const Mesh& m) const { return sides_[0].mesh == &m || sides_[1].mesh == &m; }
+  // nullptr when m is neither of the two meshes.
+  const Adjacency* adjacency(const Mesh& m);
+  const SurfaceIndex* index(const Mesh& m);
+
+ private:
+  struct Side {
+    const Mesh* mesh;
+    std::shared_ptr<const Adjacency> adjacency;
+    std::unique_ptr<const SurfaceIndex> index;
+  };
+  Side* side(const Mesh& m);
+  Side sides_[2];
+  bool same_triangles_;
+};
+
+// The metrics with what `shared` holds of their meshes (nullptr: they build
+// their own); the same values as without.
+Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Options& options, PairStructures* shared);
+FmpdResult fmpd(const Mesh& reference, const Mesh& distorted, const FmpdOptions& options, PairStructures* shared);
+SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const SamplingOptions& options, PairStructures* shared);
+
+}  // namespace tpdm::detail

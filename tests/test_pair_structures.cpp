@@ -1,0 +1,62 @@
+// What the metrics of one pair share (src/pair_structures.hpp): one
+// connectivity for two meshes of the same triangles, each index built once,
+// nothing for a third mesh; and compare_pair with several metrics, which
+// shares them, gives each metric's value alone to the last bit.
+#include <gtest/gtest.h>
+
+#include "pair_structures.hpp"
+#include "pairs.hpp"
+#include "surfaces.hpp"
+#include "tpdm/batch.hpp"
+#include "tpdm/io.hpp"
+
+using namespace tpdm;
+using namespace tpdm::test;
+
+TEST(PairStructures, SameTrianglesShareOneConnectivityAndEachIndexIsBuiltOnce) {
+  const Mesh ref = torus(1.0, 0.4, 40, 20), dist = noisy(ref, 0.002), other = torus(1.0, 0.4, 30, 20);
+  detail::PairStructures same(ref, dist);
+  const Adjacency* a = same.adjacency(dist);
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(same.adjacency(ref), a);  // the distorted mesh's, built first, serves the reference
+  EXPECT_EQ(a->edge_count(), build_adjacency(ref).edge_count());
+  const SurfaceIndex* i = same.index(ref);
+  ASSERT_NE(i, nullptr);
+  EXPECT_EQ(same.index(ref), i);
+  EXPECT_NE(same.index(dist), i);
+  EXPECT_EQ(same.adjacency(other), nullptr);  // not one of the pair
+  EXPECT_EQ(same.index(other), nullptr);
+  EXPECT_FALSE(same.holds(other));
+
+  detail::PairStructures different(ref, other);
+  EXPECT_NE(different.adjacency(ref), different.adjacency(other));
+  EXPECT_EQ(different.adjacency(other)->edge_count(), build_adjacency(other).edge_count());
+}
+
+TEST(PairStructures, MetricsTogetherGiveEachMetricsValueAlone) {
+  const Mesh torus_ref = torus(1.0, 0.4, 60, 30);
+  const Mesh bimba = read_mesh(TPDM_REPO_DATA "/bimba.off");
+  const Mesh deformed = read_mesh(TPDM_TEST_DATA "/bimba_deformed.obj");
+  struct Pair {
+    const Mesh& reference;
+    Mesh distorted;
+  };
+  for (const Pair& p : {Pair{torus_ref, noisy(torus_ref, 0.003)}, Pair{bimba, deformed}}) {
+    PairOptions o;
+    o.metrics = {MetricKind::msdm2, MetricKind::fmpd, MetricKind::hausdorff, MetricKind::rms};
+    const PairResult r = compare_pair(p.reference, p.distorted, o);
+    const Msdm2Result m = msdm2(p.reference, p.distorted, o.msdm2);
+    const FmpdResult f = fmpd(p.reference, p.distorted, o.fmpd);
+    const SurfaceDistance d = surface_distance(p.reference, p.distorted, o.sampling);
+    ASSERT_TRUE(r.msdm2 && r.fmpd && r.distances);
+    EXPECT_EQ(r.msdm2->msdm2, m.msdm2);
+    EXPECT_EQ(r.msdm2->reverse, m.reverse);
+    EXPECT_EQ(r.msdm2->local, m.local);
+    EXPECT_EQ(r.fmpd->unclamped, f.unclamped);
+    EXPECT_EQ(r.fmpd->local_distorted, f.local_distorted);
+    EXPECT_EQ(r.distances->hausdorff, d.hausdorff);
+    EXPECT_EQ(r.distances->rms, d.rms);
+    EXPECT_EQ(r.distances->ab.mean, d.ab.mean);
+    EXPECT_EQ(r.distances->ba.mean, d.ba.mean);
+  }
+}
