@@ -103,19 +103,24 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
                         const PreparedReference* prepared) {
   PairResult r;
   const auto start = Clock::now();
-  if (wants(o.metrics, MetricKind::tpdm)) {
-    r.tpdm = prepared ? compare(*prepared, distorted) : compare(reference, distorted, o.compare);
+  // The connectivity and the triangle indices, built once for the metrics
+  // that need them: the distorted mesh's index serves TPDM's matching, both
+  // directions of Hausdorff/RMS and MSDM2's reverse direction.
+  const bool tpdm = wants(o.metrics, MetricKind::tpdm);
+  const bool distances = wants(o.metrics, MetricKind::hausdorff) || wants(o.metrics, MetricKind::rms);
+  const bool msdm2 = wants(o.metrics, MetricKind::msdm2), fmpd = wants(o.metrics, MetricKind::fmpd);
+  const bool index_again = distances || (msdm2 && o.msdm2.both_directions);
+  std::optional<detail::PairStructures> structures;
+  if (int(tpdm && index_again) + int(distances) + int(msdm2) + int(fmpd) > 1) structures.emplace(reference, distorted);
+  detail::PairStructures* shared = structures ? &*structures : nullptr;
+  if (tpdm) {
+    const SurfaceIndex* index = shared && index_again ? shared->index(distorted) : nullptr;
+    r.tpdm = prepared ? compare(*prepared, distorted, index) : compare(reference, distorted, o.compare, index);
     const std::vector<std::uint8_t> used = referenced_vertices(reference);
     r.ltpdm_summary = summarize(r.tpdm->ltpdm, used);
     if (!r.tpdm->distance.empty()) r.distance_summary = summarize(r.tpdm->distance, used);
     add_unique(r.warnings, r.tpdm->warnings);
   }
-  // The connectivity and the triangle indices, built once for the metrics below.
-  const bool distances = wants(o.metrics, MetricKind::hausdorff) || wants(o.metrics, MetricKind::rms);
-  const bool msdm2 = wants(o.metrics, MetricKind::msdm2), fmpd = wants(o.metrics, MetricKind::fmpd);
-  std::optional<detail::PairStructures> structures;
-  if (int(distances) + int(msdm2) + int(fmpd) > 1) structures.emplace(reference, distorted);
-  detail::PairStructures* shared = structures ? &*structures : nullptr;
   if (distances) r.distances = detail::surface_distance(reference, distorted, o.sampling, shared);
   if (msdm2) r.msdm2 = detail::msdm2(reference, distorted, o.msdm2, shared);
   if (fmpd) r.fmpd = detail::fmpd(reference, distorted, o.fmpd, shared);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "tpdm/adjacency.hpp"
@@ -88,14 +89,15 @@ const Mesh& cleaned(const Mesh& in, Mesh& copy, const char* which, std::vector<s
 constexpr int kStages = 7;
 
 // Sec. 3.1: projection of the (used) reference vertices onto the distorted surface.
+// `index`: of the distorted mesh's triangles, or nullptr (built here).
 SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
-                             const Mesh& distorted);
+                             const Mesh& distorted, const SurfaceIndex* index);
 
 // `seconds`: the stages already timed (the reference's, the connectivity,
-// the matching when `matches` holds it already).
+// the matching when `matches` holds it already); `index` as match_vertices'.
 CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
-                         Clock::time_point start, SurfacePoints matches);
+                         Clock::time_point start, SurfacePoints matches, const SurfaceIndex* index);
 
 void report(const CompareOptions& o, const char* name, int index) {
   if (o.progress) o.progress(name, index, kStages);
@@ -216,7 +218,7 @@ CompareResult to_input(CompareResult r, int k, const std::vector<Index>& weld_ma
 
 }  // namespace
 
-CompareResult compare(const PreparedReference& prepared, const Mesh& distorted_in) {
+CompareResult compare(const PreparedReference& prepared, const Mesh& distorted_in, const SurfaceIndex* distorted_index) {
   const int k = prepared.scale_exponent;
   const Mesh* input = &distorted_in;
   WeldedMesh welded;
@@ -233,23 +235,25 @@ CompareResult compare(const PreparedReference& prepared, const Mesh& distorted_i
   Mesh copy;
   const Mesh& dist = cleaned(distorted, copy, "distorted", cleaning);
   if (dist.triangles.empty()) throw Error(ErrorCode::bad_input, "cannot compare an empty mesh");
+  const SurfaceIndex* index = &dist == &distorted_in ? distorted_index : nullptr;  // of the mesh as given
   // Only the stages run by this call: the reference's were timed when it was prepared.
   StageSeconds seconds;
   CompareResult r;
   if (same_connectivity(prepared.mesh(), dist)) {
-    r = compare_distorted(prepared, dist, prepared.adjacency, cleaning, seconds, start, {});
+    r = compare_distorted(prepared, dist, prepared.adjacency, cleaning, seconds, start, {}, index);
   } else {
     const auto t = Clock::now();
     const Adjacency adj = build_adjacency(dist);
     seconds.adjacency = since(t);
-    r = compare_distorted(prepared, dist, adj, cleaning, seconds, start, {});
+    r = compare_distorted(prepared, dist, adj, cleaning, seconds, start, {}, index);
   }
   r.welded_reference = prepared.welded;
   r.welded_distorted = welded.merged;
   return to_input(std::move(r), k, prepared.weld_map);
 }
 
-CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const CompareOptions& o) {
+CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const CompareOptions& o,
+                      const SurfaceIndex* distorted_index) {
   validate(o);
   if (o.weld) {  // both welded, then the per-vertex values back on the input's vertices
     const WeldedMesh a = weld_vertices(reference_in), b = weld_vertices(distorted_in);
@@ -283,21 +287,23 @@ CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const 
   // largest of the temporary arrays (~230 MB at 2M triangles).
   report(o, "matching", 1);
   const auto tm = Clock::now();
-  SurfacePoints matches = match_vertices(reference, referenced_vertices(reference), distorted);
+  SurfacePoints matches = match_vertices(reference, referenced_vertices(reference), distorted,
+                                         &distorted == &distorted_in ? distorted_index : nullptr);
   const double matching_seconds = since(tm);
   const PreparedReference prepared(reference, std::move(ref_adj), o);
   StageSeconds seconds = prepared.seconds;
   seconds.adjacency = adjacency_seconds;
   seconds.matching = matching_seconds;
   return compare_distorted(prepared, distorted, shared ? prepared.adjacency : dist_adj, cleaning, seconds, start,
-                           std::move(matches));
+                           std::move(matches), nullptr);
 }
 
 namespace {
 
 SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
-                             const Mesh& distorted) {
-  const SurfaceIndex index(distorted);
+                             const Mesh& distorted, const SurfaceIndex* given) {
+  std::optional<SurfaceIndex> own;
+  const SurfaceIndex& index = given ? *given : own.emplace(distorted);
   // The distorted vertex of the same index, when there is one, bounds the
   // distance (often tightly: most distortions keep the connectivity).
   const std::vector<std::uint8_t> dist_used = referenced_vertices(distorted);
@@ -315,7 +321,7 @@ SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t
 // The distorted mesh's side, with its connectivity; `matches` empty: not made yet.
 CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& distorted, const Adjacency& dist_adj,
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
-                         Clock::time_point start, SurfacePoints matches) {
+                         Clock::time_point start, SurfacePoints matches, const SurfaceIndex* index) {
   const Mesh& reference = prepared.mesh();
   const CompareOptions& o = prepared.options;
   CompareResult res;
@@ -333,7 +339,7 @@ CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& d
   auto t = Clock::now();
   if (matches.empty()) {
     report(o, "matching", 5);  // after the prepared reference: the distorted side's stage
-    matches = match_vertices(reference, prepared.used, distorted);
+    matches = match_vertices(reference, prepared.used, distorted, index);
     res.seconds.matching = since(t);
   }
 

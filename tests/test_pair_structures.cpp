@@ -1,7 +1,8 @@
 // What the metrics of one pair share (src/pair_structures.hpp): one
 // connectivity for two meshes of the same triangles, each index built once,
 // nothing for a third mesh; and compare_pair with several metrics, which
-// shares them, gives each metric's value alone to the last bit.
+// shares them, gives each metric's value alone to the last bit (TPDM's too,
+// whose matching uses the distorted mesh's shared index).
 #include <gtest/gtest.h>
 
 #include "pair_structures.hpp"
@@ -43,12 +44,18 @@ TEST(PairStructures, MetricsTogetherGiveEachMetricsValueAlone) {
   };
   for (const Pair& p : {Pair{torus_ref, noisy(torus_ref, 0.003)}, Pair{bimba, deformed}}) {
     PairOptions o;
-    o.metrics = {MetricKind::msdm2, MetricKind::fmpd, MetricKind::hausdorff, MetricKind::rms};
+    o.metrics = {MetricKind::tpdm, MetricKind::msdm2, MetricKind::fmpd, MetricKind::hausdorff, MetricKind::rms};
     const PairResult r = compare_pair(p.reference, p.distorted, o);
+    const PreparedReference prepared(p.reference, o.compare);
+    const PairResult rp = compare_pair(p.reference, p.distorted, o, &prepared);
+    const CompareResult t = compare(p.reference, p.distorted, o.compare);
     const Msdm2Result m = msdm2(p.reference, p.distorted, o.msdm2);
     const FmpdResult f = fmpd(p.reference, p.distorted, o.fmpd);
     const SurfaceDistance d = surface_distance(p.reference, p.distorted, o.sampling);
-    ASSERT_TRUE(r.msdm2 && r.fmpd && r.distances);
+    ASSERT_TRUE(r.tpdm && rp.tpdm && r.msdm2 && r.fmpd && r.distances);
+    EXPECT_EQ(r.tpdm->tpdm, t.tpdm);  // its matching on the shared index of the distorted mesh
+    EXPECT_EQ(r.tpdm->ltpdm, t.ltpdm);
+    EXPECT_EQ(rp.tpdm->ltpdm, t.ltpdm);  // and with a prepared reference
     EXPECT_EQ(r.msdm2->msdm2, m.msdm2);
     EXPECT_EQ(r.msdm2->reverse, m.reverse);
     EXPECT_EQ(r.msdm2->local, m.local);

@@ -8,6 +8,7 @@
 
 #include "tpdm/adjacency.hpp"
 #include "tpdm/curvature_tensor.hpp"
+#include "tpdm/matching.hpp"
 #include "tpdm/mesh.hpp"
 
 namespace tpdm {
@@ -75,7 +76,11 @@ struct CompareResult {
 
 // Compares `distorted` against `reference`. Both meshes must be non-empty
 // (read_mesh guarantees it). Warns when they do not look aligned.
-CompareResult compare(const Mesh& reference, const Mesh& distorted, const CompareOptions& options = {});
+// `distorted_index`, when given, is an index of `distorted`'s triangles built
+// already (another metric's); it is used when the mesh needs no welding,
+// cleaning or scaling, else one is built as without it. The same values.
+CompareResult compare(const Mesh& reference, const Mesh& distorted, const CompareOptions& options = {},
+                      const SurfaceIndex* distorted_index = nullptr);
 
 // The reference's side of compare(), computed once for many distorted meshes
 // (tpdm eval, tpdm batch): its connectivity, curvature (eq. 1), eps,
@@ -107,7 +112,7 @@ struct PreparedReference {
   StageSeconds seconds;                     // the reference's stages
 
  private:
-  friend CompareResult compare(const Mesh&, const Mesh&, const CompareOptions&);
+  friend CompareResult compare(const Mesh&, const Mesh&, const CompareOptions&, const SurfaceIndex*);
   // A reference without degenerate triangles, within unit scale, and its connectivity.
   PreparedReference(const Mesh& clean_reference, Adjacency adjacency, const CompareOptions& options);
   void finish();
@@ -115,8 +120,10 @@ struct PreparedReference {
   const Mesh* source_ = nullptr;
 };
 
-// CompareResult::seconds then holds only the distorted mesh's stages.
-CompareResult compare(const PreparedReference& reference, const Mesh& distorted);
+// CompareResult::seconds then holds only the distorted mesh's stages;
+// `distorted_index` as above.
+CompareResult compare(const PreparedReference& reference, const Mesh& distorted,
+                      const SurfaceIndex* distorted_index = nullptr);
 
 // Warning text when the two boxes are far apart or of very different size; empty otherwise.
 std::string alignment_warning(const Mesh& reference, const Mesh& distorted);
