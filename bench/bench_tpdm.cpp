@@ -408,7 +408,8 @@ int main(int argc, char** argv) {
   }
 
   // 7. MSDM2 and FMPD (issue 16) of a noisy pair, in memory: FMPD, MSDM2 in
-  // MEPP2's direction alone, and both directions (what compare --metrics msdm2 computes).
+  // MEPP2's direction alone, both directions (what compare --metrics msdm2
+  // computes), and the five metrics together.
   if (other_metrics) {
     const Mesh ref = bench::bumpy_torus_of_size(metrics_size);
     NoiseOptions noise;
@@ -420,13 +421,27 @@ int main(int argc, char** argv) {
     const double one_s = timed([&] { one = msdm2_direction(dist, ref); });
     Msdm2Result both;
     const double both_s = timed([&] { both = msdm2(ref, dist); });
+    // The five metrics of compare --metrics tpdm,msdm2,fmpd,hausdorff,rms
+    // (compare_pair: they share the meshes' connectivity and indices), and
+    // the same five one call each (each builds its own).
+    PairOptions all;
+    all.metrics = {MetricKind::tpdm, MetricKind::msdm2, MetricKind::fmpd, MetricKind::hausdorff, MetricKind::rms};
+    const double together_s = timed([&] { compare_pair(ref, dist, all); });
+    const double alone_s = timed([&] {
+      compare(ref, dist, all.compare);
+      surface_distance(ref, dist, all.sampling);
+      msdm2(ref, dist, all.msdm2);
+      fmpd(ref, dist, all.fmpd);
+    });
     std::printf("\nother metrics, %zu-vertex noisy pair in memory: FMPD %.4f (unclamped %.4f) in %.2f s; MSDM2 %.4f in %.2f s "
-                "(MEPP2's direction), both directions %.2f s\n",
-                ref.points.size(), f.fmpd, f.unclamped, fmpd_s, one.msdm2, one_s, both_s);
+                "(MEPP2's direction), both directions %.2f s; all five metrics %.2f s together (shared structures), "
+                "%.2f s one call each\n",
+                ref.points.size(), f.fmpd, f.unclamped, fmpd_s, one.msdm2, one_s, both_s, together_s, alone_s);
     report["other_metrics"] = {{"vertices", ref.points.size()}, {"fmpd", f.fmpd}, {"fmpd_unclamped", f.unclamped},
                                {"fmpd_seconds", fmpd_s},
                                {"msdm2", one.msdm2}, {"msdm2_one_direction_seconds", one_s},
-                               {"msdm2_both_directions_seconds", both_s}};
+                               {"msdm2_both_directions_seconds", both_s}, {"all_metrics_together_seconds", together_s},
+                               {"all_metrics_one_call_each_seconds", alone_s}};
   }
 
 
