@@ -40,7 +40,9 @@ void validate(const FmpdOptions& o) {
   check(std::isfinite(o.scale) && o.scale > 0, "FMPD scale must be > 0");
 }
 
-FmpdRoughness fmpd_roughness(const Mesh& mesh, const FmpdOptions& o) { return fmpd_roughness(mesh, build_adjacency(mesh), o); }
+FmpdRoughness fmpd_roughness(const Mesh& mesh, const FmpdOptions& o) {
+  return fmpd_roughness(mesh, build_adjacency(mesh), o);
+}
 
 FmpdRoughness fmpd_roughness(const Mesh& mesh, const Adjacency& adj, const FmpdOptions& o) {
   const std::size_t n = mesh.points.size(), m = mesh.triangles.size();

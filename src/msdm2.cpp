@@ -9,8 +9,8 @@
 #include <memory>
 
 #include "msdm2_stages.hpp"
-#include "pair_structures.hpp"
 #include "ordered_sum.hpp"
+#include "pair_structures.hpp"
 #include "tpdm/error.hpp"
 
 namespace tpdm {

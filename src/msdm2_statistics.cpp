@@ -112,12 +112,16 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
     const double r2 = radii[scale] * radii[scale];
     std::size_t sp = 0;
     if (scale == 0) k.stack[0] = c, sp = 1;
-    room(k.vertex, nv, left_end - left), room(k.d1, nv, left_end - left), room(k.stack, 0, left_end - left);
-    room(k.crossing, nc, left_end - left);
-    Index* vertex = k.vertex.data();
-    double* d1 = k.d1.data();
-    Index* stack = k.stack.data();
-    std::array<Index, 2>* crossing = k.crossing.data();
+    Index* vertex = nullptr;
+    double* d1 = nullptr;
+    Index* stack = nullptr;
+    std::array<Index, 2>* crossing = nullptr;
+    // Room in every buffer for `more` entries of each, and the pointers to them.
+    auto grow = [&](std::size_t more) {
+      room(k.vertex, nv, more), room(k.d1, nv, more), room(k.stack, sp, more), room(k.crossing, nc, more);
+      vertex = k.vertex.data(), d1 = k.d1.data(), stack = k.stack.data(), crossing = k.crossing.data();
+    };
+    grow(left_end - left);
     // The edge v -> w: a sample if w is inside the ball, else a crossing (and
     // an edge of zero length, as MEPP2).
     auto edge = [&](Index v, Index w, const Vec3& p) __attribute__((always_inline)) {
@@ -140,10 +144,8 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
       const Index* w = ring_vertex + ring_offset[v];
       const Index* const w_end = ring_vertex + ring_offset[v + 1];
       const std::size_t degree = w_end - w;
-      if (nv + degree > k.vertex.size() || sp + degree > k.stack.size() || nc + degree > k.crossing.size()) [[unlikely]] {
-        room(k.vertex, nv, degree), room(k.d1, nv, degree), room(k.stack, sp, degree), room(k.crossing, nc, degree);
-        vertex = k.vertex.data(), d1 = k.d1.data(), stack = k.stack.data(), crossing = k.crossing.data();
-      }
+      if (nv + degree > k.vertex.size() || sp + degree > k.stack.size() || nc + degree > k.crossing.size()) [[unlikely]]
+        grow(degree);
       const Vec3 p = points[v];
       const Vec3 u = p - o;
       for (; w < w_end; ++w) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "tpdm/adjacency.hpp"
 #include "tpdm/distortion.hpp"
@@ -365,10 +366,9 @@ SurfaceDistance surface_distance(const Mesh& a_in, const Mesh& b_in, const Sampl
   // Each index from the pair's structures, else built for its side alone
   // (one at a time: they are the largest arrays).
   auto side = [&](const Mesh& from, const Mesh& to) {
-    if (const SurfaceIndex* index = structures ? structures->index(to) : nullptr)
-      return one_sided(from, to, *index, o, same);
-    const SurfaceIndex index(to);
-    return one_sided(from, to, index, o, same);
+    const SurfaceIndex* given = structures ? structures->index(to) : nullptr;
+    std::optional<SurfaceIndex> own;
+    return one_sided(from, to, given ? *given : own.emplace(to), o, same);
   };
   r.ab = side(a, b);
   r.ba = side(b, a);
