@@ -25,10 +25,16 @@ double heron(double a, double b, double c) {
 Msdm2Match msdm2_match(const Mesh& s, const Mesh& t, const SurfaceIndex& index, bool barycentric) {
   const std::size_t n = s.points.size();
   // With as many vertices, a tie goes to the triangles of the same vertex
-  // (an identical copy, coincident vertices included, then gives 0).
+  // (an identical copy, coincident vertices included, then gives 0), and
+  // the distance to that vertex bounds the search (the same closest point:
+  // where no triangle lies within it, project_points searches without).
   const bool same = s.points.size() == t.points.size();
-  const std::vector<double> unbounded(n, std::numeric_limits<double>::infinity());
-  const SurfacePoints sp = project_points(index, s.points, {}, unbounded, same);
+  std::vector<double> bound(n, std::numeric_limits<double>::infinity());
+  if (same) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t v = 0; v < n; ++v) bound[v] = (s.points[v] - t.points[v]).norm();
+  }
+  const SurfacePoints sp = project_points(index, s.points, {}, bound, same);
   Msdm2Match m;
   m.nearest.resize(n);
   m.face.resize(n);

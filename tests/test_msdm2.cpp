@@ -81,6 +81,29 @@ TEST(Msdm2, SameBitsForAnyThreadCount) {
   EXPECT_EQ(one.local_reverse, two.local_reverse);
 }
 
+TEST(Msdm2, MatchesAreTheClosestPointsWhateverTheVertexOfTheSameIndex) {
+  // With as many vertices, the target's vertex of the same index bounds each
+  // search. Here vertex k of the target is a lone point at the sampled vertex
+  // k itself (bound 0, no triangle within it) and the target's surface is
+  // the reference's, its vertex k moved to the end: every match, and so
+  // every value, is the reference's (to rounding: the rings' order changes).
+  const Mesh ref = torus(1.0, 0.4, 60, 30), dist = noisy(ref, 0.004, Region::all, 1);
+  const Index k = static_cast<Index>(ref.points.size() / 2);  // far from triangle 0
+  Mesh sampled = dist, target = ref;
+  sampled.points.push_back(Vec3(5, 5, 5));  // unreferenced, as many vertices as the target
+  target.points.push_back(ref.points[k]);
+  target.points[k] = dist.points[k];
+  const Index last = static_cast<Index>(target.points.size() - 1);
+  for (Triangle& t : target.triangles)
+    for (Index& v : t)
+      if (v == k) v = last;
+  const Msdm2Direction base = msdm2_direction(dist, ref), moved = msdm2_direction(sampled, target);
+  EXPECT_NEAR(moved.msdm2, base.msdm2, 1e-12 * base.msdm2);
+  ASSERT_EQ(moved.local.size(), base.local.size() + 1);
+  for (std::size_t v = 0; v < base.local.size(); ++v)
+    ASSERT_NEAR(moved.local[v], base.local[v], 1e-12 * (1 + base.local[v])) << v;
+}
+
 TEST(Msdm2, OneDirectionIsMepp2sValueAlone) {
   const Mesh ref = torus(1.0, 0.4, 60, 30), dist = noisy(ref, 0.004, Region::all, 1);
   Msdm2Options one;
