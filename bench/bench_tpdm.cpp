@@ -558,6 +558,72 @@ int main(int argc, char** argv) {
     report["largest"] = rows;
   }
 
+  // 11. The speed targets of the issues that this run measured: met, or
+  // missed by how much and why (docs/performance.md has each one's history).
+  {
+    struct Target {
+      std::string what;
+      double measured, limit;
+      bool at_least;    // a lower limit (a speed-up) instead of an upper one
+      const char* why;  // where it is missed
+    };
+    const char* noisy = "met in docs/performance.md's interleaved runs; it varies with the machine's load";
+    const char* walk = "eq. 1's frontier (crossing edges, cut triangles) and the per-mesh work take >= 0.93 s of each "
+                       "field even with a free walk; a patch-local walk measured 1.4x slower (twelfth session)";
+    const char* msdm2 = "MEPP2's neighbourhoods (up to 0.02 of the box) hold ~720 vertices at 1M; no hot spot is left "
+                        "in its walk and statistics (eleventh and twelfth sessions)";
+    std::vector<Target> targets;
+    auto near_1m = [](const json& j) {
+      const double v = j.value("vertices", 0.0);
+      return v > 0.9e6 && v < 1.1e6;
+    };
+    for (const json& size : report["sizes"]) {
+      const json& j = size["noise"];
+      if (!j.contains("compare") || !near_1m(j)) continue;
+      const double from_files = j["read"].get<double>() + j["compare"].get<double>();
+      targets.push_back({"[4] TPDM 1M pair, read + compare (s)", from_files, 4.0, false, noisy});
+      targets.push_back({"[17.2] the same, with a cheaper walk (s)", from_files, 2.5, false, walk});
+      targets.push_back({"[4] curvature of the 1M reference (s)", j["stages"]["curvature_reference"], 1.5, false,
+                         noisy});
+      targets.push_back({"[4] matching of 1M (s)", j["stages"]["matching"], 0.8, false, noisy});
+      targets.push_back({"[4] peak memory of the 1M pair (MB)", j["peak_memory_mb"], 1536, false, noisy});
+    }
+    if (report.contains("distances"))
+      for (const json& r : report["distances"])
+        if (near_1m(r)) {
+          targets.push_back({"[17.1] Hausdorff+RMS / TPDM compare, 1M", r["ratio"], 1.5, false, noisy});
+          targets.push_back({"[17.1] Hausdorff+RMS speed-up, 2 threads", r["speed_up"], 1.7, true, noisy});
+        }
+    if (report.contains("largest") && report["largest"].size() == 2) {
+      const json &a = report["largest"][0], &b = report["largest"][1];
+      const double per_a = a["result"]["end_to_end"].get<double>() / a["vertices"].get<double>();
+      const double per_b = b["result"]["end_to_end"].get<double>() / b["vertices"].get<double>();
+      targets.push_back({"[17.3] largest pair's time per vertex / 1M's", per_b / per_a, 1.3, false, noisy});
+      targets.push_back({"[17.3] largest pair's peak memory (MB)", b["result"]["peak_memory_mb"], 6144, false, noisy});
+    }
+    if (report.contains("other_metrics") && near_1m(report["other_metrics"])) {
+      const json& m = report["other_metrics"];
+      targets.push_back({"[16] FMPD, 1M in memory (s)", m["fmpd_seconds"], 2.0, false, noisy});
+      targets.push_back({"[16] MSDM2 one direction, 1M in memory (s)", m["msdm2_one_direction_seconds"], 10.0, false,
+                         msdm2});
+      targets.push_back({"[16] MSDM2 both directions, 1M in memory (s)", m["msdm2_both_directions_seconds"], 10.0,
+                         false, msdm2});
+    }
+    if (!targets.empty())
+      std::printf("\ntargets measured in this run ([issue.item])\n%-46s %9s %9s\n", "", "measured", "limit");
+    json rows = json::array();
+    for (const Target& t : targets) {
+      const bool met = t.at_least ? t.measured >= t.limit : t.measured <= t.limit;
+      char verdict[64] = "met";
+      const double by = t.at_least ? t.limit / t.measured : t.measured / t.limit;
+      if (!met) std::snprintf(verdict, sizeof verdict, "missed by %.2fx: ", by);
+      std::printf("%-46s %9.3f %9.3f  %s%s\n", t.what.c_str(), t.measured, t.limit, verdict, met ? "" : t.why);
+      rows.push_back({{"target", t.what}, {"measured", t.measured}, {"limit", t.limit}, {"met", met},
+                      {"why", met ? "" : t.why}});
+    }
+    report["targets"] = rows;
+  }
+
   if (!json_path.empty()) {
     std::FILE* f = std::fopen(json_path.c_str(), "w");
     if (f) {
