@@ -55,6 +55,7 @@ add_library(tpdm
   src/ball_geometry.cpp
   src/ball_walk.cpp
   src/curvature_tensor.cpp
+  src/unchanged_balls.cpp
   src/matching.cpp
   src/roughness.cpp
   src/tensor_distance.cpp

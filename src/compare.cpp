@@ -19,6 +19,7 @@
 #include "tpdm/statistics.hpp"
 #include "tpdm/tensor_distance.hpp"
 #include "scaling.hpp"
+#include "unchanged_balls.hpp"
 
 namespace tpdm {
 
@@ -343,11 +344,21 @@ CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& d
     res.seconds.matching = since(t);
   }
 
-  // Eq. 1 on the distorted mesh, with the radius of the reference (Sec. 3.2).
+  // Eq. 1 on the distorted mesh, with the radius of the reference (Sec. 3.2);
+  // of the same triangles, its balls that no moved vertex reaches are the
+  // reference's (src/unchanged_balls.hpp).
   report(o, "curvature of the distorted mesh", 5);
   t = Clock::now();
+  const CurvatureOptions curvature_options{o.compensate_borders};
+  const std::vector<std::uint8_t> unchanged =
+      &dist_adj == &prepared.adjacency
+          ? detail::unchanged_balls(reference, prepared.adjacency, distorted, prepared.radius)
+          : std::vector<std::uint8_t>{};
   const CurvatureField dist_field =
-      curvature_tensors(distorted, dist_adj, prepared.radius, CurvatureOptions{o.compensate_borders});
+      unchanged.empty()
+          ? curvature_tensors(distorted, dist_adj, prepared.radius, curvature_options)
+          : detail::curvature_tensors(distorted, dist_adj, prepared.radius, curvature_options, prepared.field,
+                                      unchanged);
   res.seconds.curvature_distorted = since(t);
 
   // Eq. 2-4.

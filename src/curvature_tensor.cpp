@@ -10,6 +10,7 @@
 #include "ordered_sum.hpp"
 #include "scaling.hpp"
 #include "tpdm/error.hpp"
+#include "unchanged_balls.hpp"
 
 namespace tpdm {
 
@@ -146,17 +147,22 @@ Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
   return p;
 }
 
-CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double radius,
-                                 const CurvatureOptions& options) {
+namespace {
+
+// Every vertex's curvatures, or known's where unchanged[v] (when given).
+CurvatureField field_of(const Mesh& mesh, const Adjacency& adj, double radius, const CurvatureOptions& options,
+                        const CurvatureField* known, std::span<const std::uint8_t> unchanged) {
   // Far from unit size: on a copy scaled by 2^-k (exact), curvatures scaled back.
   if (const int k = detail::normalising_exponent(mesh); k != 0) {
-    CurvatureField f = curvature_tensors(detail::scaled(mesh, k), adj, std::ldexp(radius, -k), options);
+    CurvatureField f = field_of(detail::scaled(mesh, k), adj, std::ldexp(radius, -k), options, nullptr, {});
     for (double& x : f.kmin) x = std::ldexp(x, -k);
     for (double& x : f.kmax) x = std::ldexp(x, -k);
     return f;
   }
   const std::size_t nv = mesh.points.size();
   if (nv >= (std::size_t{1} << 31)) throw Error(ErrorCode::bad_input, "meshes of 2^31 vertices or more are not supported");
+  const bool reuse = known && unchanged.size() == nv && known->size() == nv;
+  if (reuse && std::all_of(unchanged.begin(), unchanged.end(), [](std::uint8_t u) { return u != 0; })) return *known;
   const BallData data = ball_data(mesh, adj);
   CurvatureField field;
   field.kmin.assign(nv, 0.0);
@@ -178,6 +184,14 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
     for (std::size_t block = 0; block < blocks; ++block) {
       std::size_t n = 0;
       for (std::size_t v = block * kBlock; v < std::min(nv, (block + 1) * kBlock); ++v) {
+        if (reuse && unchanged[v]) {  // the same ball on both meshes: the same bits
+          field.kmin[v] = known->kmin[v];
+          field.kmax[v] = known->kmax[v];
+          field.dmin[v] = known->dmin[v];
+          field.dmax[v] = known->dmax[v];
+          field.ball_size[v] = known->ball_size[v];
+          continue;
+        }
         if (adj.face_offset[v] == adj.face_offset[v + 1]) {  // unreferenced
           field.dmin[v] = Vec3::UnitX();
           field.dmax[v] = Vec3::UnitY();
@@ -201,6 +215,19 @@ CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double 
     }
   }
   return field;
+}
+
+}  // namespace
+
+CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adj, double radius,
+                                 const CurvatureOptions& options) {
+  return field_of(mesh, adj, radius, options, nullptr, {});
+}
+
+CurvatureField detail::curvature_tensors(const Mesh& mesh, const Adjacency& adj, double radius,
+                                         const CurvatureOptions& options, const CurvatureField& known,
+                                         std::span<const std::uint8_t> unchanged) {
+  return field_of(mesh, adj, radius, options, &known, unchanged);
 }
 
 double average_mean_curvature(const CurvatureField& field, std::span<const std::uint8_t> used) {

@@ -33,6 +33,7 @@ add_executable(tpdm_tests
   test_fmpd.cpp
   test_msdm2.cpp
   test_pair_structures.cpp
+  test_unchanged_balls.cpp
   test_report.cpp
   test_report_command.cpp
   test_roughness.cpp

@@ -1,0 +1,98 @@
+// The balls of eq. 1 that two meshes of the same triangles share.
+#include "unchanged_balls.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+
+namespace tpdm::detail {
+
+namespace {
+
+// A cell of the grid of side h, hashed to one of 2^bits slots.
+struct CellHash {
+  double h;
+  Vec3 origin;
+  std::uint64_t mask;
+  std::int64_t cell(double x, double o) const {  // far cells share a slot: that only marks more balls
+    const double c = std::floor((x - o) / h);
+    return static_cast<std::int64_t>(std::clamp(c, -1e18, 1e18));
+  }
+  std::uint64_t slot(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    std::uint64_t x = static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull;
+    x ^= static_cast<std::uint64_t>(j) * 0xC2B2AE3D27D4EB4Full + (x >> 29);
+    x ^= static_cast<std::uint64_t>(k) * 0x165667B19E3779F9ull + (x >> 31);
+    x ^= x >> 32;
+    return x & mask;
+  }
+};
+
+}  // namespace
+
+std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, const Mesh& b, double radius) {
+  const std::size_t n = a.points.size();
+  if (n != b.points.size()) return {};
+  auto differs = [&](std::size_t v) { return std::memcmp(a.points[v].data(), b.points[v].data(), sizeof(Vec3)) != 0; };
+  // Most vertices moved (a global distortion): known from every 64th, first.
+  std::size_t sampled = 0, sampled_moved = 0;
+  for (std::size_t v = 0; v < n; v += 64) ++sampled, sampled_moved += differs(v);
+  if (4 * sampled_moved > 3 * sampled) return {};
+  if (a.triangles.size() != b.triangles.size() || !(radius > 0)) return {};
+  std::vector<std::uint8_t> moved(n);
+  std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (std::size_t v = 0; v < n; ++v) {
+    moved[v] = differs(v);
+    count += moved[v];
+  }
+  if (count > n / 2) return {};
+  std::vector<std::uint8_t> unchanged(n, 1);
+  if (count == 0) return unchanged;
+  // Every vertex within radius + the longest edge of a moved vertex lies in
+  // one of the 27 cells of side h around the moved vertex's cell.
+  const std::size_t ne = adj.edge_count();
+  double longest = 0;
+#pragma omp parallel for schedule(static) reduction(max : longest)
+  for (std::size_t e = 0; e < ne; ++e)
+    longest = std::max(longest, (a.points[adj.edge_vertices[e][0]] - a.points[adj.edge_vertices[e][1]]).norm());
+  CellHash grid{(radius + longest) * (1 + 1e-9), Vec3::Zero(), 0};
+  if (!(grid.h > 0) || !std::isfinite(grid.h)) return {};
+  // The cells of the moved vertices, one per run of moved vertices in the
+  // same cell (neighbours often share one), then the 27 around each as bits
+  // of a hash table about 8 times their number (a collision only marks a
+  // ball as changed).
+  std::vector<std::array<std::int64_t, 3>> cells;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!moved[v]) continue;
+    const Vec3& p = a.points[v];
+    const std::array<std::int64_t, 3> c = {grid.cell(p[0], grid.origin[0]), grid.cell(p[1], grid.origin[1]),
+                                           grid.cell(p[2], grid.origin[2])};
+    if (cells.empty() || cells.back() != c) cells.push_back(c);
+  }
+  int bits = 12;
+  while (bits < 32 && (std::uint64_t{1} << bits) < 8 * 27 * static_cast<std::uint64_t>(cells.size())) ++bits;
+  grid.mask = (std::uint64_t{1} << bits) - 1;
+  std::vector<std::uint64_t> near((std::size_t{1} << bits) / 64, 0);
+  for (const auto& [i, j, k] : cells)
+    for (std::int64_t di = -1; di <= 1; ++di)
+      for (std::int64_t dj = -1; dj <= 1; ++dj)
+        for (std::int64_t dk = -1; dk <= 1; ++dk) {
+          const std::uint64_t s = grid.slot(i + di, j + dj, k + dk);
+          near[s >> 6] |= std::uint64_t{1} << (s & 63);
+        }
+  std::size_t kept = 0;
+#pragma omp parallel for schedule(static) reduction(+ : kept)
+  for (std::size_t v = 0; v < n; ++v) {
+    const Vec3& p = a.points[v];
+    const std::uint64_t s =
+        grid.slot(grid.cell(p[0], grid.origin[0]), grid.cell(p[1], grid.origin[1]), grid.cell(p[2], grid.origin[2]));
+    unchanged[v] = !moved[v] && !(near[s >> 6] >> (s & 63) & 1);
+    kept += unchanged[v];
+  }
+  if (kept == 0) return {};
+  return unchanged;
+}
+
+}  // namespace tpdm::detail

@@ -1,0 +1,34 @@
+// Eq. 1 on a mesh that differs from another of the same triangles at some
+// vertices only (a local distortion, an identical copy): the balls that
+// cannot differ between them keep the other mesh's curvatures (internal).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tpdm/adjacency.hpp"
+#include "tpdm/curvature_tensor.hpp"
+#include "tpdm/mesh.hpp"
+
+namespace tpdm::detail {
+
+// unchanged[v] = 1 where vertex v's curvatures at `radius` are certainly the
+// same bits on `b` as on `a`, two meshes of the same triangles (the caller's
+// to ensure; `adjacency` theirs): no vertex whose position differs (bitwise)
+// lies within radius + the longest edge of a of v in a. A ball of eq. 1 reads
+// only the vertices inside it and their rings (positions, dihedral angles,
+// triangle areas, normals), all within that distance, and the same numbers
+// give the same bits. Empty when none is kept (or most vertices moved).
+std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adjacency, const Mesh& b, double radius);
+
+// curvature_tensors(mesh, adjacency, radius, options), with the values of
+// `known` (the field of a mesh of the same triangles at the same radius and
+// options) where unchanged[v] (from unchanged_balls); a mesh far from unit
+// size, computed on a scaled copy (detail::normalising_exponent), is computed
+// whole.
+CurvatureField curvature_tensors(const Mesh& mesh, const Adjacency& adjacency, double radius,
+                                 const CurvatureOptions& options, const CurvatureField& known,
+                                 std::span<const std::uint8_t> unchanged);
+
+}  // namespace tpdm::detail
