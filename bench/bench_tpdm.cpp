@@ -126,6 +126,18 @@ Mesh with_noise(const Mesh& ref) {
   return add_noise(ref, noise);
 }
 
+// The noisy copy's positions where x lies in the last tenth of the box, the
+// reference's elsewhere: a local distortion (7% of the vertices move), whose
+// distorted curvature keeps the reference's balls out of its reach.
+Mesh with_local_noise(const Mesh& ref, const Mesh& noisy) {
+  const BoundingBox box = bounding_box(ref);
+  const double cut = box.max[0] - 0.1 * (box.max[0] - box.min[0]);
+  Mesh out = ref;
+  for (std::size_t v = 0; v < ref.points.size(); ++v)
+    if (ref.points[v][0] > cut) out.points[v] = noisy.points[v];
+  return out;
+}
+
 // Mean ball population, from 2000 vertices spread over the mesh.
 double mean_ball(const Mesh& m, double ratio) {
   const Adjacency adj = build_adjacency(m);
@@ -235,12 +247,15 @@ int main(int argc, char** argv) {
     std::printf("%9s %6s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %9s %8s\n", "vertices", "ball", "read", "curv_r",
               "curv_d", "rough", "match", "dist", "comp", "map", "compare", "total", "Mvert/s", "peak_MB");
   for (std::size_t n : sizes_arg.empty() ? std::vector<std::size_t>{} : parse_sizes(sizes_arg)) {
-    const std::string ref_path = dir + "/ref.ply", dist_path = dir + "/dist.ply", retri_path = dir + "/retri.ply";
+    const std::string ref_path = dir + "/ref.ply", dist_path = dir + "/dist.ply", retri_path = dir + "/retri.ply",
+                      local_path = dir + "/local.ply";
     json size = {{"requested", n}};
     {
       const Mesh ref = bench::bumpy_torus_of_size(n);
       size["write_ply"] = timed([&] { write_mesh(ref, ref_path); });
-      write_mesh(with_noise(ref), dist_path);
+      const Mesh noisy_copy = with_noise(ref);
+      write_mesh(noisy_copy, dist_path);
+      write_mesh(with_local_noise(ref, noisy_copy), local_path);
       write_mesh(bench::bumpy_torus_of_size(n, 1.1, 0.37), retri_path);
       if (n <= 1000000) {
         write_mesh(ref, dir + "/ref.obj");
@@ -251,9 +266,11 @@ int main(int argc, char** argv) {
     }
     json noisy = in_child(ref_path, dist_path, dir + "/map.ply");
     json retri = n <= retri_max ? in_child(ref_path, retri_path, dir + "/map.ply") : json{{"skipped", true}};
+    json local = in_child(ref_path, local_path, dir + "/map.ply");
     size["noise"] = noisy;
     size["retriangulated"] = retri;
-    for (const json* j : {&noisy, &retri}) {
+    size["local_noise"] = local;
+    for (const json* j : {&noisy, &retri, &local}) {
       if (j->contains("skipped")) continue;
       if (j->contains("error")) {
         std::printf("%9zu error: %s\n", n, (*j)["error"].get<std::string>().c_str());
@@ -268,7 +285,7 @@ int main(int argc, char** argv) {
                   s["roughness"].get<double>(), s["matching"].get<double>(), s["distance"].get<double>(),
                   s["components"].get<double>(), (*j)["write_map"].get<double>(), (*j)["compare"].get<double>(), total,
                   (*j)["vertices"].get<double>() / total / 1e6, (*j)["peak_memory_mb"].get<double>(),
-                  j == &noisy ? "noise" : "re-triangulated");
+                  j == &noisy ? "noise" : j == &retri ? "re-triangulated" : "noise in a region");
     }
     if (size.contains("read_obj"))
       std::printf("%9s ascii read: OBJ %.3f s, OFF %.3f s; binary PLY write %.3f s\n", "",

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 
-
 namespace tpdm::detail {
 
 namespace {
@@ -61,8 +60,8 @@ std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, c
   if (!(grid.h > 0) || !std::isfinite(grid.h)) return {};
   // The cells of the moved vertices, one per run of moved vertices in the
   // same cell (neighbours often share one), then the 27 around each as bits
-  // of a hash table about 8 times their number (a collision only marks a
-  // ball as changed).
+  // of a hash table about 8 times their number, at most 32 MB (a collision
+  // only marks a ball as changed).
   std::vector<std::array<std::int64_t, 3>> cells;
   for (std::size_t v = 0; v < n; ++v) {
     if (!moved[v]) continue;
@@ -72,7 +71,7 @@ std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, c
     if (cells.empty() || cells.back() != c) cells.push_back(c);
   }
   int bits = 12;
-  while (bits < 32 && (std::uint64_t{1} << bits) < 8 * 27 * static_cast<std::uint64_t>(cells.size())) ++bits;
+  while (bits < 28 && (std::uint64_t{1} << bits) < 8 * 27 * static_cast<std::uint64_t>(cells.size())) ++bits;
   grid.mask = (std::uint64_t{1} << bits) - 1;
   std::vector<std::uint64_t> near((std::size_t{1} << bits) / 64, 0);
   for (const auto& [i, j, k] : cells)
