@@ -11,6 +11,7 @@
 #include "msdm2_stages.hpp"
 #include "ordered_sum.hpp"
 #include "pair_structures.hpp"
+#include "unchanged_balls.hpp"
 #include "tpdm/error.hpp"
 
 namespace tpdm {
@@ -47,11 +48,19 @@ struct Prepared {
   Prepared(const Mesh& m, detail::PairStructures& s) : mesh(m), structures(s), used(referenced_vertices(m)) {}
   const Adjacency& adjacency() { return *structures.adjacency(mesh); }
   const SurfaceIndex& index() { return *structures.index(mesh); }  // only a direction's target needs it
-  const std::vector<std::vector<double>>& curvature_at(const std::vector<double>& radii, double unit) {
+  // known and unchanged: as msdm2_curvature's (the other mesh's values where the balls are the same).
+  const std::vector<std::vector<double>>& curvature_at(const std::vector<double>& radii, double unit,
+                                                       const std::vector<std::vector<double>>* known = nullptr,
+                                                       std::span<const std::uint8_t> unchanged = {}) {
     auto it = curvature.find({radii, unit});
     if (it == curvature.end())
-      it = curvature.emplace(Radii{radii, unit}, detail::msdm2_curvature(mesh, adjacency(), radii, unit)).first;
+      it = curvature
+               .emplace(Radii{radii, unit}, detail::msdm2_curvature(mesh, adjacency(), radii, unit, known, unchanged))
+               .first;
     return it->second;
+  }
+  bool has_curvature_at(const std::vector<double>& radii, double unit) const {
+    return curvature.count({radii, unit}) > 0;
   }
 };
 
@@ -67,8 +76,16 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
     curvature_radii.push_back((o.radius_first + o.radius_step * i) * d.largest_side);
     radii.push_back(o.neighbourhood_factor * curvature_radii.back());
   }
-  const auto& cs = s.curvature_at(curvature_radii, d.largest_side);
+  // Of the same triangles, a ball that no moved vertex reaches is the same
+  // on both meshes (src/unchanged_balls.hpp): the sampled mesh takes the
+  // target's curvature there.
+  const bool same_triangles = same_connectivity(s.mesh, t.mesh);
   const auto& ct = t.curvature_at(curvature_radii, d.largest_side);
+  const std::vector<std::uint8_t> same_balls =
+      same_triangles && !s.has_curvature_at(curvature_radii, d.largest_side)
+          ? detail::unchanged_balls(s.mesh, s.adjacency(), t.mesh, curvature_radii.back())
+          : std::vector<std::uint8_t>{};
+  const auto& cs = s.curvature_at(curvature_radii, d.largest_side, &ct, same_balls);
   // Per vertex: its curvature at each scale, then the target's at its match,
   // interpolated over the matched triangle.
   const std::size_t stride = 2 * static_cast<std::size_t>(o.scales);
@@ -82,7 +99,16 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
       values[v * stride + o.scales + i] = w[0] * ct[i][f[0]] + w[1] * ct[i][f[1]] + w[2] * ct[i][f[2]];
     }
   }
-  detail::msdm2_add_scales(s.mesh, s.adjacency(), s.used, values, match, radii, o.structure_weight, d.local);
+  // A centre whose neighbourhood and its samples' curvature balls no moved
+  // vertex reaches compares identical samples (each vertex matched to
+  // itself): its score is 0, not computed (docs/metrics.md, MSDM2, "Speed").
+  std::vector<std::uint8_t> centres = s.used;
+  if (same_triangles) {
+    const double reach = radii.back() + curvature_radii.back() + detail::longest_edge(s.mesh, s.adjacency());
+    const std::vector<std::uint8_t> quiet = detail::unchanged_balls(s.mesh, s.adjacency(), t.mesh, reach);
+    for (std::size_t v = 0; v < quiet.size(); ++v) centres[v] &= !quiet[v];
+  }
+  detail::msdm2_add_scales(s.mesh, s.adjacency(), centres, values, match, radii, o.structure_weight, d.local);
   for (double& x : d.local) x /= o.scales;
   const double p = o.pooling_exponent;
   const std::size_t count = ordered_sum(n, std::size_t{0}, [&](std::size_t& c, std::size_t v) { c += s.used[v]; });

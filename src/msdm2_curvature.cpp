@@ -41,8 +41,10 @@ double mean_of_largest_two(const Sym3& s) {
 }  // namespace
 
 std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacency& adj, std::span<const double> radii,
-                                                 double unit) {
+                                                 double unit, const std::vector<std::vector<double>>* known,
+                                                 std::span<const std::uint8_t> unchanged) {
   const std::size_t n = mesh.points.size(), ne = adj.edge_count(), scales = radii.size();
+  const bool reuse = known && known->size() == scales && unchanged.size() == n;
   // Each interior edge's signed dihedral angle beta = asin((n_a x n_b) . e),
   // e from the larger vertex to the smaller, n_a the unit normal of the
   // triangle that runs from the smaller to the larger; kept as beta / |e|,
@@ -76,6 +78,10 @@ std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacen
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t c = 0; c < n; ++c) {
       if (adj.ring_offset[c] == adj.ring_offset[c + 1]) continue;
+      if (reuse && unchanged[c]) {  // the same ball on both meshes: the same bits
+        for (std::size_t s = 0; s < scales; ++s) out[s][c] = (*known)[s][c];
+        continue;
+      }
       if (++mark == 0) std::fill(stamp.begin(), stamp.end(), 0), mark = 1;
       const Vec3& o = mesh.points[c];
       std::fill(inside.begin(), inside.end(), Sym3{});

@@ -16,9 +16,13 @@ namespace tpdm::detail {
 // Per radius (increasing) and vertex, the mean of the two largest principal
 // curvatures in absolute value times `unit`: the normal-cycle tensor summed
 // over the edges that MEPP2's walk reaches within the radius, over pi r^2.
-// The balls of all radii come from one walk.
+// The balls of all radii come from one walk. Where unchanged[v] (from
+// unchanged_balls at the largest radius, for a mesh of the same triangles
+// whose curvatures at the same radii and unit are `known`), known's values.
 std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacency& adjacency,
-                                                 std::span<const double> radii, double unit);
+                                                 std::span<const double> radii, double unit,
+                                                 const std::vector<std::vector<double>>* known = nullptr,
+                                                 std::span<const std::uint8_t> unchanged = {});
 
 // Each vertex of `sampled` on `target`: its closest point, the triangle, and
 // the weights of that triangle's three vertices for interpolating a value.

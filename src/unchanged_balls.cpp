@@ -51,12 +51,7 @@ std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, c
   if (count == 0) return unchanged;
   // Every vertex within radius + the longest edge of a moved vertex lies in
   // one of the 27 cells of side h around the moved vertex's cell.
-  const std::size_t ne = adj.edge_count();
-  double longest = 0;
-#pragma omp parallel for schedule(static) reduction(max : longest)
-  for (std::size_t e = 0; e < ne; ++e)
-    longest = std::max(longest, (a.points[adj.edge_vertices[e][0]] - a.points[adj.edge_vertices[e][1]]).norm());
-  CellHash grid{(radius + longest) * (1 + 1e-9), Vec3::Zero(), 0};
+  CellHash grid{(radius + longest_edge(a, adj)) * (1 + 1e-9), Vec3::Zero(), 0};
   if (!(grid.h > 0) || !std::isfinite(grid.h)) return {};
   // The cells of the moved vertices, one per run of moved vertices in the
   // same cell (neighbours often share one), then the 27 around each as bits
@@ -92,6 +87,15 @@ std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, c
   }
   if (kept == 0) return {};
   return unchanged;
+}
+
+double longest_edge(const Mesh& mesh, const Adjacency& adj) {
+  const std::size_t ne = adj.edge_count();
+  double longest = 0;
+#pragma omp parallel for schedule(static) reduction(max : longest)
+  for (std::size_t e = 0; e < ne; ++e)
+    longest = std::max(longest, (mesh.points[adj.edge_vertices[e][0]] - mesh.points[adj.edge_vertices[e][1]]).norm());
+  return longest;
 }
 
 }  // namespace tpdm::detail

@@ -22,6 +22,9 @@ namespace tpdm::detail {
 // give the same bits. Empty when none is kept (or most vertices moved).
 std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adjacency, const Mesh& b, double radius);
 
+// The longest edge of `mesh` (adjacency its connectivity).
+double longest_edge(const Mesh& mesh, const Adjacency& adjacency);
+
 // curvature_tensors(mesh, adjacency, radius, options), with the values of
 // `known` (the field of a mesh of the same triangles at the same radius and
 // options) where unchanged[v] (from unchanged_balls); a mesh far from unit

@@ -13,6 +13,8 @@
 #include "tpdm/io.hpp"
 #include "tpdm/msdm2.hpp"
 #include "tpdm/parallel.hpp"
+#include "msdm2_stages.hpp"
+#include "unchanged_balls.hpp"
 
 using namespace tpdm;
 using namespace tpdm::test;
@@ -102,6 +104,57 @@ TEST(Msdm2, MatchesAreTheClosestPointsWhateverTheVertexOfTheSameIndex) {
   ASSERT_EQ(moved.local.size(), base.local.size() + 1);
   for (std::size_t v = 0; v < base.local.size(); ++v)
     ASSERT_NEAR(moved.local[v], base.local[v], 1e-12 * (1 + base.local[v])) << v;
+}
+
+TEST(Msdm2, WhatALocalDistortionLeavesAloneIsNotComputedAgainAndGivesTheSameBits) {
+  // The sampled mesh moved where x > 0.6 only. Its curvature taken from the
+  // target's where unchanged_balls says the ball is the same, and the
+  // statistics left out at the centres that no moved vertex reaches, give
+  // the numbers of the whole computation, to the last bit.
+  const Mesh target = torus(1.0, 0.4, 120, 60), noise = noisy(target, 0.004, Region::all, 1);
+  Mesh sampled = target;
+  for (std::size_t v = 0; v < sampled.points.size(); ++v)
+    if (target.points[v][0] > 0.6) sampled.points[v] = noise.points[v];
+  const std::size_t n = sampled.points.size();
+  const Adjacency adj = build_adjacency(target);
+  const BoundingBox box = bounding_box(sampled);
+  const double unit = (box.max - box.min).maxCoeff();
+  std::vector<double> cr, rr;
+  for (int i = 0; i < 3; ++i) cr.push_back((0.002 + 0.001 * i) * unit), rr.push_back(5 * cr.back());
+  const auto ct = detail::msdm2_curvature(target, adj, cr, unit);
+  const auto whole = detail::msdm2_curvature(sampled, adj, cr, unit);
+  const std::vector<std::uint8_t> same = detail::unchanged_balls(sampled, adj, target, cr.back());
+  ASSERT_GT(std::count(same.begin(), same.end(), 1), static_cast<std::ptrdiff_t>(n / 2));
+  const auto cs = detail::msdm2_curvature(sampled, adj, cr, unit, &ct, same);
+  ASSERT_EQ(cs, whole);
+  // The statistics, as msdm2_direction prepares them.
+  const SurfaceIndex index(target);
+  const detail::Msdm2Match match = detail::msdm2_match(sampled, target, index, false);
+  std::vector<double> values(n * 6);
+  for (std::size_t v = 0; v < n; ++v) {
+    const Triangle& f = target.triangles[match.face[v]];
+    const auto& w = match.weight[v];
+    for (int i = 0; i < 3; ++i) {
+      values[v * 6 + i] = cs[i][v];
+      values[v * 6 + 3 + i] = w[0] * ct[i][f[0]] + w[1] * ct[i][f[1]] + w[2] * ct[i][f[2]];
+    }
+  }
+  const std::vector<std::uint8_t> every(n, 1);
+  std::vector<double> all(n, 0.0), some(n, 0.0);
+  detail::msdm2_add_scales(sampled, adj, every, values, match, rr, 0.5, all);
+  const double reach = rr.back() + cr.back() + detail::longest_edge(sampled, adj);
+  const std::vector<std::uint8_t> quiet = detail::unchanged_balls(sampled, adj, target, reach);
+  ASSERT_GT(std::count(quiet.begin(), quiet.end(), 1), static_cast<std::ptrdiff_t>(n / 10));
+  std::vector<std::uint8_t> centres(n);
+  for (std::size_t v = 0; v < n; ++v) centres[v] = !quiet[v];
+  detail::msdm2_add_scales(sampled, adj, centres, values, match, rr, 0.5, some);
+  EXPECT_EQ(some, all);
+  for (std::size_t v = 0; v < n; ++v)
+    if (quiet[v]) ASSERT_EQ(all[v], 0.0) << v;
+  // msdm2_direction does the same.
+  const Msdm2Direction d = msdm2_direction(sampled, target);
+  for (std::size_t v = 0; v < n; ++v) ASSERT_EQ(d.local[v], all[v] / 3) << v;
+  EXPECT_GT(d.msdm2, 0);
 }
 
 TEST(Msdm2, OneDirectionIsMepp2sValueAlone) {
