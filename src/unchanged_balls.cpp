@@ -10,14 +10,12 @@ namespace tpdm::detail {
 
 namespace {
 
-// A cell of the grid of side h, hashed to one of 2^bits slots.
+// The cells of a grid of side h, hashed to the slots of a table (mask + 1 of them).
 struct CellHash {
   double h;
-  Vec3 origin;
   std::uint64_t mask;
-  std::int64_t cell(double x, double o) const {  // far cells share a slot: that only marks more balls
-    const double c = std::floor((x - o) / h);
-    return static_cast<std::int64_t>(std::clamp(c, -1e18, 1e18));
+  std::int64_t cell(double x) const {  // far cells share one: that only marks more balls
+    return static_cast<std::int64_t>(std::clamp(std::floor(x / h), -1e18, 1e18));
   }
   std::uint64_t slot(std::int64_t i, std::int64_t j, std::int64_t k) const {
     std::uint64_t x = static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull;
@@ -51,7 +49,7 @@ std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, c
   if (count == 0) return unchanged;
   // Every vertex within radius + the longest edge of a moved vertex lies in
   // one of the 27 cells of side h around the moved vertex's cell.
-  CellHash grid{(radius + longest_edge(a, adj)) * (1 + 1e-9), Vec3::Zero(), 0};
+  CellHash grid{(radius + longest_edge(a, adj)) * (1 + 1e-9), 0};
   if (!(grid.h > 0) || !std::isfinite(grid.h)) return {};
   // The cells of the moved vertices, one per run of moved vertices in the
   // same cell (neighbours often share one), then the 27 around each as bits
@@ -61,8 +59,7 @@ std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, c
   for (std::size_t v = 0; v < n; ++v) {
     if (!moved[v]) continue;
     const Vec3& p = a.points[v];
-    const std::array<std::int64_t, 3> c = {grid.cell(p[0], grid.origin[0]), grid.cell(p[1], grid.origin[1]),
-                                           grid.cell(p[2], grid.origin[2])};
+    const std::array<std::int64_t, 3> c = {grid.cell(p[0]), grid.cell(p[1]), grid.cell(p[2])};
     if (cells.empty() || cells.back() != c) cells.push_back(c);
   }
   int bits = 12;
@@ -80,8 +77,7 @@ std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, c
 #pragma omp parallel for schedule(static) reduction(+ : kept)
   for (std::size_t v = 0; v < n; ++v) {
     const Vec3& p = a.points[v];
-    const std::uint64_t s =
-        grid.slot(grid.cell(p[0], grid.origin[0]), grid.cell(p[1], grid.origin[1]), grid.cell(p[2], grid.origin[2]));
+    const std::uint64_t s = grid.slot(grid.cell(p[0]), grid.cell(p[1]), grid.cell(p[2]));
     unchanged[v] = !moved[v] && !(near[s >> 6] >> (s & 63) & 1);
     kept += unchanged[v];
   }

@@ -3,6 +3,7 @@
 // and a field that keeps them is the field computed afresh, bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "surfaces.hpp"
