@@ -79,12 +79,14 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
   // Of the same triangles, a ball that no moved vertex reaches is the same
   // on both meshes (src/unchanged_balls.hpp): the sampled mesh takes the
   // target's curvature there.
-  const bool same_triangles = same_connectivity(s.mesh, t.mesh);
+  const detail::MovedVertices moved = s.structures.same_triangles()
+                                          ? detail::moved_vertices(s.mesh, s.adjacency(), t.mesh)
+                                          : detail::MovedVertices{};
   const auto& ct = t.curvature_at(curvature_radii, d.largest_side);
   const std::vector<std::uint8_t> same_balls =
-      same_triangles && !s.has_curvature_at(curvature_radii, d.largest_side)
-          ? detail::unchanged_balls(s.mesh, s.adjacency(), t.mesh, curvature_radii.back())
-          : std::vector<std::uint8_t>{};
+      s.has_curvature_at(curvature_radii, d.largest_side)
+          ? std::vector<std::uint8_t>{}
+          : detail::unchanged_balls(s.mesh, moved, curvature_radii.back());
   const auto& cs = s.curvature_at(curvature_radii, d.largest_side, &ct, same_balls);
   // Per vertex: its curvature at each scale, then the target's at its match,
   // interpolated over the matched triangle.
@@ -103,11 +105,9 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
   // vertex reaches compares identical samples (each vertex matched to
   // itself): its score is 0, not computed (docs/metrics.md, MSDM2, "Speed").
   std::vector<std::uint8_t> centres = s.used;
-  if (same_triangles) {
-    const double reach = radii.back() + curvature_radii.back() + detail::longest_edge(s.mesh, s.adjacency());
-    const std::vector<std::uint8_t> quiet = detail::unchanged_balls(s.mesh, s.adjacency(), t.mesh, reach);
-    for (std::size_t v = 0; v < quiet.size(); ++v) centres[v] &= !quiet[v];
-  }
+  const double reach = radii.back() + curvature_radii.back() + moved.longest_edge;
+  const std::vector<std::uint8_t> quiet = detail::unchanged_balls(s.mesh, moved, reach);
+  for (std::size_t v = 0; v < quiet.size(); ++v) centres[v] &= !quiet[v];
   detail::msdm2_add_scales(s.mesh, s.adjacency(), centres, values, match, radii, o.structure_weight, d.local);
   for (double& x : d.local) x /= o.scales;
   const double p = o.pooling_exponent;

@@ -23,6 +23,7 @@ class PairStructures {
   PairStructures(const PairStructures&) = delete;
   PairStructures& operator=(const PairStructures&) = delete;
   bool holds(const Mesh& m) const { return sides_[0].mesh == &m || sides_[1].mesh == &m; }
+  bool same_triangles() const { return same_triangles_; }  // the two meshes' (same_connectivity)
   // nullptr when m is neither of the two meshes.
   const Adjacency* adjacency(const Mesh& m);
   const SurfaceIndex* index(const Mesh& m);

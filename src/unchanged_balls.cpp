@@ -28,15 +28,15 @@ struct CellHash {
 
 }  // namespace
 
-std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, const Mesh& b, double radius) {
+MovedVertices moved_vertices(const Mesh& a, const Adjacency& adj, const Mesh& b) {
+  MovedVertices out;
   const std::size_t n = a.points.size();
-  if (n != b.points.size()) return {};
+  if (n != b.points.size() || a.triangles.size() != b.triangles.size()) return out;
   auto differs = [&](std::size_t v) { return std::memcmp(a.points[v].data(), b.points[v].data(), sizeof(Vec3)) != 0; };
   // Most vertices moved (a global distortion): known from every 64th, first.
   std::size_t sampled = 0, sampled_moved = 0;
   for (std::size_t v = 0; v < n; v += 64) ++sampled, sampled_moved += differs(v);
-  if (4 * sampled_moved > 3 * sampled) return {};
-  if (a.triangles.size() != b.triangles.size() || !(radius > 0)) return {};
+  if (4 * sampled_moved > 3 * sampled) return out;
   std::vector<std::uint8_t> moved(n);
   std::size_t count = 0;
 #pragma omp parallel for schedule(static) reduction(+ : count)
@@ -44,12 +44,22 @@ std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, c
     moved[v] = differs(v);
     count += moved[v];
   }
-  if (count > n / 2) return {};
+  if (count > n / 2) return out;
+  out.moved = std::move(moved);
+  out.count = count;
+  if (count > 0) out.longest_edge = longest_edge(a, adj);
+  return out;
+}
+
+std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const MovedVertices& m, double radius) {
+  const std::size_t n = a.points.size();
+  if (m.moved.size() != n || !(radius > 0)) return {};
   std::vector<std::uint8_t> unchanged(n, 1);
-  if (count == 0) return unchanged;
+  if (m.count == 0) return unchanged;
+  const std::vector<std::uint8_t>& moved = m.moved;
   // Every vertex within radius + the longest edge of a moved vertex lies in
   // one of the 27 cells of side h around the moved vertex's cell.
-  CellHash grid{(radius + longest_edge(a, adj)) * (1 + 1e-9), 0};
+  CellHash grid{(radius + m.longest_edge) * (1 + 1e-9), 0};
   if (!(grid.h > 0) || !std::isfinite(grid.h)) return {};
   // The cells of the moved vertices, one per run of moved vertices in the
   // same cell (neighbours often share one), then the 27 around each as bits
@@ -83,6 +93,10 @@ std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, c
   }
   if (kept == 0) return {};
   return unchanged;
+}
+
+std::vector<std::uint8_t> unchanged_balls(const Mesh& a, const Adjacency& adj, const Mesh& b, double radius) {
+  return unchanged_balls(a, moved_vertices(a, adj, b), radius);
 }
 
 double longest_edge(const Mesh& mesh, const Adjacency& adj) {
