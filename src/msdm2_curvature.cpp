@@ -38,6 +38,17 @@ double mean_of_largest_two(const Sym3& s) {
   return (a[2] + a[1]) / 2;
 }
 
+// An edge of the walk: from a vertex inside to its neighbour, and its id.
+struct Edge {
+  Index from, to, id;
+};
+
+// Room for `more` entries after the first `used` of v (the buffers only grow).
+template <class T>
+inline void room(std::vector<T>& v, std::size_t used, std::size_t more) {
+  if (used + more > v.size()) [[unlikely]] v.resize(2 * (used + more));
+}
+
 }  // namespace
 
 std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacency& adj, std::span<const double> radii,
@@ -65,72 +76,85 @@ std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacen
     kappa[e] = std::asin(std::clamp(na.cross(nb).dot(d) / l, -1.0, 1.0)) / l;
   }
   std::vector<std::vector<double>> out(scales, std::vector<double>(n, 0.0));
+  const Vec3* const points = mesh.points.data();
+  const Index* const ring_vertex = adj.ring_vertex.data();
+  const Index* const ring_edge = adj.ring_edge.data();
+  const Index* const ring_offset = adj.ring_offset.data();
+  const double* const beta = kappa.data();
 #pragma omp parallel
   {
     std::vector<std::uint32_t> stamp(n, 0);
-    std::vector<Index> stack;
-    struct Edge {
-      Index from, to, id;
-    };
-    std::vector<Edge> pending, next;
-    std::vector<Sym3> inside(scales), clipped(scales);
     std::uint32_t mark = 0;
+    // The buffers only grow (room()); the walk keeps its counts.
+    std::vector<Index> stack;
+    std::vector<Edge> pending, next;  // the edges that left the last ball, and this one
+    std::vector<double> num, den;     // per edge of next, its clip t = num / den
+    std::vector<Sym3> inside(scales), clipped(scales);
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t c = 0; c < n; ++c) {
-      if (adj.ring_offset[c] == adj.ring_offset[c + 1]) continue;
+      if (ring_offset[c] == ring_offset[c + 1]) continue;
       if (reuse && unchanged[c]) {  // the same ball on both meshes: the same bits
         for (std::size_t s = 0; s < scales; ++s) out[s][c] = (*known)[s][c];
         continue;
       }
       if (++mark == 0) std::fill(stamp.begin(), stamp.end(), 0), mark = 1;
-      const Vec3& o = mesh.points[c];
+      const Vec3 o = points[c];
       std::fill(inside.begin(), inside.end(), Sym3{});
       std::fill(clipped.begin(), clipped.end(), Sym3{});
-      // The edge v -> w at scale s: inside the ball, it counts whole at s and
-      // every larger scale; leaving it, clipped at s, and again at s + 1.
-      // MEPP2's clip: a zero edge or a miss (rounding, v on the sphere) is not cut.
-      auto examine = [&](const Edge& x, std::size_t s) {
-        const Vec3& p = mesh.points[x.from];
-        const Vec3& q = mesh.points[x.to];
-        const Vec3 e = q - p;
-        const double r = radii[s], a = e.squaredNorm();
-        double t = 1;
-        bool in = a == 0 || (q - o).squaredNorm() < r * r;
-        if (!in) {
-          const Vec3 u = p - o;
-          const double b = 2 * e.dot(u), delta = b * b - 4 * a * (u.squaredNorm() - r * r);
-          if (delta >= 0) {
-            t = (-b + std::sqrt(delta)) / (2 * a);
-            if (t >= 1) in = true, t = 1;
-          }
-        }
-        if (in) {
-          add_outer(inside[s], kappa[x.id], e);
-          if (stamp[x.to] != mark) stamp[x.to] = mark, stack.push_back(x.to);
-        } else {
-          add_outer(clipped[s], t * kappa[x.id], e);
-          next.push_back(x);
-        }
-      };
       stamp[c] = mark;
-      stack.assign(1, static_cast<Index>(c));
-      pending.clear();
+      room(stack, 0, 1);
+      stack[0] = static_cast<Index>(c);
+      std::size_t sp = 1, np = 0;  // the stack's and pending's counts
       for (std::size_t s = 0; s < scales; ++s) {
-        next.clear();
-        for (const Edge& x : pending) examine(x, s);
-        while (!stack.empty()) {
-          const Index v = stack.back();
-          stack.pop_back();
-          const Vec3& p = mesh.points[v];
-          const auto ring = adj.neighbours(v);
-          const auto edges = adj.neighbour_edges(v);
-          for (std::size_t k = 0; k < ring.size(); ++k) {
-            // From the centre every edge; further on, the edges that lead away from it.
-            if (v != c && !((mesh.points[ring[k]] - p).dot(p - o) > 0)) continue;
-            examine({v, ring[k], edges[k]}, s);
+        const double r = radii[s];
+        Sym3& in_sum = inside[s];
+        std::size_t nn = 0;  // next's count
+        // The edge v -> w at scale s: inside the ball, it counts whole at s and
+        // every larger scale; leaving it, clipped at s (t from the quadratic,
+        // divided after the walk), and again at s + 1. MEPP2's clip: a zero
+        // edge or a miss (rounding, v on the sphere) is not cut.
+        auto examine = [&](const Edge& x, const Vec3& p) __attribute__((always_inline)) {
+          const Vec3& q = points[x.to];
+          const Vec3 e = q - p;
+          const double a = e.squaredNorm();
+          bool in = a == 0 || (q - o).squaredNorm() < r * r;
+          double top = 1, bottom = 1;
+          if (!in) {
+            const Vec3 u = p - o;
+            const double b = 2 * e.dot(u), delta = b * b - 4 * a * (u.squaredNorm() - r * r);
+            if (delta >= 0) {
+              top = -b + std::sqrt(delta), bottom = 2 * a;
+              if (top >= bottom) in = true;  // t >= 1, exactly (bottom > 0, division correctly rounded)
+            }
           }
+          if (in) {
+            add_outer(in_sum, beta[x.id], e);
+            if (stamp[x.to] != mark) stamp[x.to] = mark, stack[sp++] = x.to;
+          } else {
+            next[nn] = x, num[nn] = top, den[nn] = bottom, ++nn;
+          }
+        };
+        room(next, 0, np), room(num, 0, np), room(den, 0, np), room(stack, sp, np);
+        for (std::size_t j = 0; j < np; ++j) examine(pending[j], points[pending[j].from]);
+        while (sp > 0) {
+          const Index v = stack[--sp];
+          const Vec3 p = points[v];
+          const std::size_t begin = ring_offset[v], end = ring_offset[v + 1], degree = end - begin;
+          room(next, nn, degree), room(num, nn, degree), room(den, nn, degree), room(stack, sp, degree);
+          for (std::size_t k = begin; k < end; ++k) {
+            // From the centre every edge; further on, the edges that lead away from it.
+            if (v != c && !((points[ring_vertex[k]] - p).dot(p - o) > 0)) continue;
+            examine({v, ring_vertex[k], ring_edge[k]}, p);
+          }
+        }
+        // The clipped edges, in the walk's order: t = num / den (1 for a miss).
+        Sym3& out_sum = clipped[s];
+        for (std::size_t j = 0; j < nn; ++j) {
+          const double t = num[j] / den[j];
+          add_outer(out_sum, t * beta[next[j].id], points[next[j].to] - points[next[j].from]);
         }
         std::swap(pending, next);
+        np = nn;
       }
       Sym3 whole{};
       for (std::size_t s = 0; s < scales; ++s) {
