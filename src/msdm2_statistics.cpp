@@ -88,7 +88,7 @@ struct Walk {
   std::vector<std::size_t> vertex_end;        // per scale, the end of its vertices (they are a prefix)
   std::vector<std::array<Index, 2>> crossing; // per scale, the edges that leave its ball
   std::vector<std::size_t> crossing_end;
-  std::vector<double> qa, qb, qc, s;          // per crossing, its quadratic and where it crosses
+  std::vector<double> qa, qb, qc, s;          // per crossing, its quadratic (t^2, t, 1) and where it crosses
   std::vector<double> w1, w2, c1, c2;         // per scale and sample, the weights and the values
 };
 
@@ -122,15 +122,19 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
     double* d1 = nullptr;
     Index* stack = nullptr;
     std::array<Index, 2>* crossing = nullptr;
+    double *qa = nullptr, *qb = nullptr, *qc = nullptr;
     // Room in every buffer for `more` entries of each, and the pointers to them.
     auto grow = [&](std::size_t more) {
       room(k.vertex, nv, more), room(k.d1, nv, more), room(k.stack, sp, more), room(k.crossing, nc, more);
+      room(k.qa, nc, more), room(k.qb, nc, more), room(k.qc, nc, more);
       vertex = k.vertex.data(), d1 = k.d1.data(), stack = k.stack.data(), crossing = k.crossing.data();
+      qa = k.qa.data(), qb = k.qb.data(), qc = k.qc.data();
     };
     grow(left_end - left);
     // The edge v -> w: a sample if w is inside the ball, else a crossing (and
-    // an edge of zero length, as MEPP2).
-    auto edge = [&](Index v, Index w, const Vec3& p) __attribute__((always_inline)) {
+    // an edge of zero length, as MEPP2) with its clip's quadratic in t,
+    // |p + t e - o|^2 = r^2: e = w - v, eu = e.(v - o), uu = |v - o|^2 - r^2.
+    auto edge = [&](Index v, Index w, const Vec3& p, const Vec3& e, double eu, double uu) __attribute__((always_inline)) {
       const Vec3& q = points[w];
       const double dw = (q - o).squaredNorm();
       if (dw < r2 && q != p) {
@@ -138,12 +142,17 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
         stack[sp++] = w;
         vertex[nv] = w, d1[nv++] = dw;
       } else {
+        qa[nc] = e.squaredNorm(), qb[nc] = 2 * eu, qc[nc] = uu;
         crossing[nc++] = {v, w};
       }
     };
     for (std::size_t j = left; j < left_end; ++j) {
-      const auto e = crossing[j];  // an edge that left the smaller ball
-      if (stamp[e[1]] != mark) edge(e[0], e[1], points[e[0]]);
+      const auto x = crossing[j];  // an edge that left the smaller ball
+      if (stamp[x[1]] != mark) {
+        const Vec3& p = points[x[0]];
+        const Vec3 e = points[x[1]] - p, u = p - o;
+        edge(x[0], x[1], p, e, e.dot(u), u.squaredNorm() - r2);
+      }
     }
     while (sp > 0) {
       const Index v = stack[--sp];
@@ -154,10 +163,13 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
         grow(degree);
       const Vec3 p = points[v];
       const Vec3 u = p - o;
+      const double uu = u.squaredNorm() - r2;
       for (; w < w_end; ++w) {
         if (stamp[*w] == mark) continue;  // already a sample (and inside: its edges give none)
-        if (v != c && !((points[*w] - p).dot(u) > 0)) continue;  // leads back towards the centre
-        edge(v, *w, p);
+        const Vec3 e = points[*w] - p;
+        const double eu = e.dot(u);
+        if (v != c && !(eu > 0)) continue;  // leads back towards the centre
+        edge(v, *w, p, e, eu, uu);
       }
     }
     left = left_end, left_end = nc;
@@ -171,8 +183,12 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
   for (std::size_t j = 0; j < nv; ++j) k.d2[j] = (nearest[k.vertex[j]] - oc).squaredNorm();
 }
 
-// The roots of crossing_points, in vector registers (clones.hpp: the same
-// bits in every clone, square roots and divisions being exact to the last bit).
+// Where each crossing leaves its ball: the root t of |p + t e - o| = r (the
+// quadratic qa t^2 + qb t + qc, from the walk), as MEPP2's clip of the
+// statistics walk (sphere_clip_vector_msdm2): a zero edge, a miss or a
+// negative t leave the edge whole (1); a t below 1e-16 is 0.01. In vector
+// registers (clones.hpp: the same bits in every clone, square roots and
+// divisions being exact to the last bit).
 TPDM_CLONES void crossing_roots(const double* qa, const double* qb, const double* qc, double* s, std::size_t m) {
 #pragma omp simd
   for (std::size_t j = 0; j < m; ++j) {
@@ -183,24 +199,6 @@ TPDM_CLONES void crossing_roots(const double* qa, const double* qb, const double
   }
 }
 
-// Where each crossing leaves its ball: the root t of |p + t e - o| = r, as
-// MEPP2's clip of the statistics walk (sphere_clip_vector_msdm2): a zero edge,
-// a miss or a negative t leave the edge whole (1); a t below 1e-16 is 0.01.
-// Vectorised: the square roots and divisions of every crossing at once.
-void crossing_points(const Mesh& mesh, Index c, std::span<const double> radii, Walk& k) {
-  const std::size_t m = k.crossing_end.back();
-  k.qa.resize(m), k.qb.resize(m), k.qc.resize(m), k.s.resize(m);
-  const Vec3& o = mesh.points[c];
-  for (std::size_t i = 0, j = 0; i < radii.size(); ++i) {
-    const double r2 = radii[i] * radii[i];
-    for (; j < k.crossing_end[i]; ++j) {
-      const Vec3& p = mesh.points[k.crossing[j][0]];
-      const Vec3 e = mesh.points[k.crossing[j][1]] - p, u = p - o;
-      k.qa[j] = e.squaredNorm(), k.qb[j] = 2 * e.dot(u), k.qc[j] = u.squaredNorm() - r2;
-    }
-  }
-  crossing_roots(k.qa.data(), k.qb.data(), k.qc.data(), k.s.data(), m);
-}
 
 }  // namespace
 
@@ -218,7 +216,8 @@ void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const st
     for (std::size_t c = 0; c < n; ++c) {
       if (!used[c]) continue;
       walk_balls(mesh, adj, match, radii, static_cast<Index>(c), k);
-      crossing_points(mesh, static_cast<Index>(c), radii, k);
+      k.s.resize(k.crossing_end.back());
+      crossing_roots(k.qa.data(), k.qb.data(), k.qc.data(), k.s.data(), k.s.size());
       const Vec3& o = mesh.points[c];
       const Vec3& oc = match.nearest[c];
       // Every scale's samples side by side: the vertices of every ball up to
