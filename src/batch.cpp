@@ -110,9 +110,14 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
   const bool distances = wants(o.metrics, MetricKind::hausdorff) || wants(o.metrics, MetricKind::rms);
   const bool msdm2 = wants(o.metrics, MetricKind::msdm2), fmpd = wants(o.metrics, MetricKind::fmpd);
   const bool index_again = distances || (msdm2 && o.msdm2.both_directions);
+  // A prepared reference's connectivity (of this very mesh, neither cleaned
+  // nor scaled) serves MSDM2 and FMPD too.
+  const bool adopt = tpdm && prepared && &prepared->mesh() == &reference && (msdm2 || fmpd);
   std::optional<detail::PairStructures> structures;
-  if (int(tpdm && index_again) + int(distances) + int(msdm2) + int(fmpd) > 1) structures.emplace(reference, distorted);
+  if (adopt || int(tpdm && index_again) + int(distances) + int(msdm2) + int(fmpd) > 1)
+    structures.emplace(reference, distorted);
   detail::PairStructures* shared = structures ? &*structures : nullptr;
+  if (adopt) shared->adopt(reference, prepared->adjacency);
   if (tpdm) {
     const SurfaceIndex* index = shared && index_again ? shared->index(distorted) : nullptr;
     r.tpdm = prepared ? compare(*prepared, distorted, index) : compare(reference, distorted, o.compare, index);

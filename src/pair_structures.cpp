@@ -24,6 +24,14 @@ const Adjacency* PairStructures::adjacency(const Mesh& m) {
   return s->adjacency.get();
 }
 
+void PairStructures::adopt(const Mesh& m, const Adjacency& adjacency) {
+  Side* s = side(m);
+  if (!s || s->adjacency) return;
+  s->adjacency = std::shared_ptr<const Adjacency>(std::shared_ptr<const Adjacency>(), &adjacency);  // not owned
+  Side& other = sides_[s == &sides_[0] ? 1 : 0];
+  if (same_triangles_ && !other.adjacency) other.adjacency = s->adjacency;
+}
+
 const SurfaceIndex* PairStructures::index(const Mesh& m) {
   Side* s = side(m);
   if (!s) return nullptr;

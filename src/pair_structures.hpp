@@ -1,7 +1,8 @@
 // What the metrics of one pair build of its two meshes, built once, on first
 // use, and shared by every metric of the pair (compare_pair: MSDM2, FMPD,
 // Hausdorff and RMS): each mesh's connectivity, one for both when they have
-// the same triangles, and each mesh's triangle index. It answers only for the
+// the same triangles (or the prepared reference's, adopted), and each mesh's
+// triangle index. It answers only for the
 // two meshes it was made with; for any other mesh (a metric's own scaled or
 // cleaned copy) it has nothing, and the metric builds its own.
 #pragma once
@@ -26,6 +27,9 @@ class PairStructures {
   bool same_triangles() const { return same_triangles_; }  // the two meshes' (same_connectivity)
   // nullptr when m is neither of the two meshes.
   const Adjacency* adjacency(const Mesh& m);
+  // m's connectivity built already (a PreparedReference's), used instead of
+  // building it again: it must be build_adjacency(m) and outlive this.
+  void adopt(const Mesh& m, const Adjacency& adjacency);
   const SurfaceIndex* index(const Mesh& m);
 
  private:
