@@ -4,6 +4,7 @@
 // and compute_statistics; docs/metrics.md, MSDM2).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "clones.hpp"
@@ -200,6 +201,62 @@ TPDM_CLONES void crossing_roots(const double* qa, const double* qb, const double
 }
 
 
+// The Gaussian-weighted statistics of one scale's m samples (MEPP2's
+// compute_statistics): the weights' sums, the weighted means, the weighted
+// squared deviations and the deviations' products with the second weights.
+struct Moments {
+  double sw1, sw2, m1, m2, v1, v2, cov;
+};
+
+// Each sum in kParts partial sums, sample j in part j mod kParts, then the
+// parts added in a fixed tree: the same bits in every clone (clones.hpp) and
+// for any thread count; identical samples still give v1 = v2 = cov exactly.
+constexpr std::size_t kParts = 8;
+using Parts = double __attribute__((vector_size(kParts * sizeof(double))));
+
+inline double sum_of_parts(const Parts& p) {
+  return ((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + (p[6] + p[7]));
+}
+
+TPDM_CLONES Moments weighted_moments(const double* w1, const double* w2, const double* c1, const double* c2,
+                                     std::size_t m) {
+  Parts sw1{}, sw2{}, m1{}, m2{};
+  std::size_t j = 0;
+  for (; j + kParts <= m; j += kParts) {
+    Parts a, b, x, y;
+    std::memcpy(&a, w1 + j, sizeof a), std::memcpy(&b, w2 + j, sizeof b);
+    std::memcpy(&x, c1 + j, sizeof x), std::memcpy(&y, c2 + j, sizeof y);
+    sw1 += a, sw2 += b;
+    m1 += x * a, m2 += y * b;
+  }
+  for (std::size_t l = 0; j + l < m; ++l) {
+    sw1[l] += w1[j + l], sw2[l] += w2[j + l];
+    m1[l] += c1[j + l] * w1[j + l], m2[l] += c2[j + l] * w2[j + l];
+  }
+  Moments r{};
+  r.sw1 = sum_of_parts(sw1), r.sw2 = sum_of_parts(sw2);
+  r.m1 = sum_of_parts(m1) / r.sw1, r.m2 = sum_of_parts(m2) / r.sw2;
+  Parts v1{}, v2{}, cov{};
+  const Parts mean1 = Parts{} + r.m1, mean2 = Parts{} + r.m2;
+  for (j = 0; j + kParts <= m; j += kParts) {
+    Parts a, b, x, y;
+    std::memcpy(&a, w1 + j, sizeof a), std::memcpy(&b, w2 + j, sizeof b);
+    std::memcpy(&x, c1 + j, sizeof x), std::memcpy(&y, c2 + j, sizeof y);
+    const Parts d1 = x - mean1, d2 = y - mean2;
+    v1 += a * d1 * d1;
+    v2 += b * d2 * d2;
+    cov += b * d1 * d2;  // MEPP2: the second weights, over the first's sum
+  }
+  for (std::size_t l = 0; j + l < m; ++l) {
+    const double d1 = c1[j + l] - r.m1, d2 = c2[j + l] - r.m2;
+    v1[l] += w1[j + l] * d1 * d1;
+    v2[l] += w2[j + l] * d2 * d2;
+    cov[l] += w2[j + l] * d1 * d2;
+  }
+  r.v1 = sum_of_parts(v1), r.v2 = sum_of_parts(v2), r.cov = sum_of_parts(cov);
+  return r;
+}
+
 }  // namespace
 
 void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const std::uint8_t> used,
@@ -249,25 +306,13 @@ void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const st
       double score = 0;
       for (std::size_t i = 0, begin = 0; i < scales; ++i) {
         const std::size_t end = begin + k.vertex_end[i] + k.crossing_end[i] - (i ? k.crossing_end[i - 1] : 0);
-        const double *w1 = k.w1.data(), *w2 = k.w2.data(), *c1 = k.c1.data(), *c2 = k.c2.data();
-        // Gaussian-weighted means, spreads and covariance (MEPP2's compute_statistics).
-        double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
-        for (std::size_t j = begin; j < end; ++j) {
-          sw1 += w1[j], sw2 += w2[j];
-          m1 += c1[j] * w1[j], m2 += c2[j] * w2[j];
-        }
-        m1 /= sw1, m2 /= sw2;
-        double v1 = 0, v2 = 0, cov = 0;
-        for (std::size_t j = begin; j < end; ++j) {
-          const double d1 = c1[j] - m1, d2 = c2[j] - m2;
-          v1 += w1[j] * d1 * d1;
-          v2 += w2[j] * d2 * d2;
-          cov += w2[j] * d1 * d2;  // MEPP2: the second weights, over the first's sum
-        }
+        const Moments m = weighted_moments(k.w1.data() + begin, k.w2.data() + begin, k.c1.data() + begin,
+                                           k.c2.data() + begin, end - begin);
         begin = end;
-        const double s1 = std::sqrt(v1 / sw1), s2 = std::sqrt(v2 / sw2);
-        const double s12 = std::sqrt((v1 / sw1) * (v2 / sw2));  // s1 s2, exactly cov for identical samples
-        cov /= sw1;
+        const double m1 = m.m1, m2 = m.m2, sw1 = m.sw1, sw2 = m.sw2;
+        const double s1 = std::sqrt(m.v1 / sw1), s2 = std::sqrt(m.v2 / sw2);
+        const double s12 = std::sqrt((m.v1 / sw1) * (m.v2 / sw2));  // s1 s2, exactly cov for identical samples
+        const double cov = m.cov / sw1;
         const double f1 = std::abs(m1 - m2) / (std::max(m1, m2) + 1);
         const double f2 = std::abs(s1 - s2) / (std::max(s1, s2) + 1);
         const double f3 = std::abs(s12 - cov) / (s12 + 1);
