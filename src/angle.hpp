@@ -21,7 +21,9 @@
 
 namespace tpdm {
 
-inline double polynomial_atan2(double y, double x) {
+// atan2(ay, x) for ay = |y| >= 0 (not NaN), in [0, pi]: polynomial_atan2's
+// value before y's sign, for callers whose y is never negative.
+inline double polynomial_atan2_upper(double ay, double x) {
   constexpr double kTanPi8 = 0.41421356237309503;  // tan(pi/8)
   constexpr double kPi4Hi = 0.7853981633974483, kPi4Lo = 3.061616997868383e-17;
   constexpr double kPi2Hi = 1.5707963267948966, kPi2Lo = 6.123233995736766e-17;
@@ -30,7 +32,7 @@ inline double polynomial_atan2(double y, double x) {
                    c3 = 0.11111111015117626, c4 = -0.09090904572487347, c5 = 0.07692183059894114,
                    c6 = -0.06664509603255386, c7 = 0.05858132894427922, c8 = -0.05085365922344248,
                    c9 = 0.03922923713835943, c10 = -0.01917392228554793;
-  const double ax = std::abs(x), ay = std::abs(y);
+  const double ax = std::abs(x);
   const bool swap = ay > ax;
   const double n = swap ? ax : ay, d = swap ? ay : ax;  // n <= d
   const bool big = n > kTanPi8 * d;
@@ -44,8 +46,11 @@ inline double polynomial_atan2(double y, double x) {
   const double a = s + s * z * p;                            // atan(s)
   const double b = big ? kPi4Hi + (a + kPi4Lo) : a;          // atan(n/d), in [0, pi/4]
   const double c = swap ? (kPi2Hi - b) + kPi2Lo : b;         // atan(|y|/|x|), in [0, pi/2]
-  const double e = std::copysign(1.0, x) < 0 ? (kPiHi - c) + kPiLo : c;  // in [0, pi] (x = -0 too)
-  const double r = std::copysign(e, y);
+  return std::copysign(1.0, x) < 0 ? (kPiHi - c) + kPiLo : c;  // in [0, pi] (x = -0 too)
+}
+
+inline double polynomial_atan2(double y, double x) {
+  const double r = std::copysign(polynomial_atan2_upper(std::abs(y), x), y);
   return x == x && y == y ? r : x + y;
 }
 

@@ -1,10 +1,12 @@
 // MSDM2, stage 1: curvature from the normal cycle over a ball, as MEPP2's
 // geodes_principal_curvature_per_vert walks it (docs/metrics.md, MSDM2).
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 
+#include "angle.hpp"
+#include "clones.hpp"
 #include "msdm2_stages.hpp"
 
 namespace tpdm::detail {
@@ -21,22 +23,41 @@ void add_outer(Sym3& t, double c, const Vec3& e) {
   t[3] += c * e.x() * e.y(), t[4] += c * e.x() * e.z(), t[5] += c * e.y() * e.z();
 }
 
-// The mean of the two largest eigenvalues of t in absolute value.
-double mean_of_largest_two(const Sym3& s) {
-  Eigen::Vector3d lambda;
-  if (s[3] == 0 && s[4] == 0 && s[5] == 0) {
-    lambda = {s[0], s[1], s[2]};
-  } else {
-    Eigen::Matrix3d t;
-    t << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(t, Eigen::EigenvaluesOnly);  // closed form (3x3)
-    lambda = solver.eigenvalues();
-  }
-  std::array<double, 3> a = {std::abs(lambda[0]), std::abs(lambda[1]), std::abs(lambda[2])};
-  std::sort(a.begin(), a.end());
-  return (a[2] + a[1]) / 2;
+// cos and sin on [0, pi/3]: Taylor series in z = x^2 to x^20 and x^21
+// (truncation below 3e-21), Horner's scheme; operations that vectorise.
+inline double cos_third(double x) {
+  const double z = x * x;
+  return 1 + z * (-1.0 / 2 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 +
+         z * (1.0 / 479001600 + z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0 +
+         z * (-1.0 / 6402373705728000.0 + z * (1.0 / 2432902008176640000.0))))))))));
 }
+inline double sin_third(double x) {
+  const double z = x * x;
+  return x + (x * z) * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+         z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0 +
+         z * (-1.0 / 121645100408832000.0 + z * (1.0 / 51090942171709440000.0))))))))));
+}
+
+// Tensors waiting for msdm2_mean_of_largest_two, and where each result goes.
+struct TensorBatch {
+  static constexpr std::size_t kSize = 256;
+  double t[6][kSize];
+  double* to[kSize];
+  std::size_t count = 0;
+  double unit = 1;
+  void add(const Sym3& s, double* where) {
+    for (int j = 0; j < 6; ++j) t[j][count] = s[j];
+    to[count++] = where;
+    if (count == kSize) flush();
+  }
+  void flush() {
+    const double* columns[6] = {t[0], t[1], t[2], t[3], t[4], t[5]};
+    double result[kSize];
+    msdm2_mean_of_largest_two(columns, count, unit, result);
+    for (std::size_t i = 0; i < count; ++i) *to[i] = result[i];
+    count = 0;
+  }
+};
 
 // An edge of the walk: from a vertex inside to its neighbour, and its id.
 struct Edge {
@@ -50,6 +71,44 @@ inline void room(std::vector<T>& v, std::size_t used, std::size_t more) {
 }
 
 }  // namespace
+
+TPDM_CLONES void msdm2_mean_of_largest_two(const double* const* t, std::size_t n, double unit, double* __restrict out) {
+  const double inv3 = 1.0 / 3, sqrt3 = 1.7320508075688772;  // sqrt(3)
+  const double *__restrict t0 = t[0], *__restrict t1 = t[1], *__restrict t2 = t[2];
+  const double *__restrict t3 = t[3], *__restrict t4 = t[4], *__restrict t5 = t[5];
+#pragma omp simd
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xx = t0[i], yy = t1[i], zz = t2[i], xy = t3[i], xz = t4[i], yz = t5[i];
+    const double shift = ((xx + yy) + zz) / 3;
+    double a = xx - shift, b = yy - shift, c = zz - shift, d = xy, e = xz, f = yz;
+    auto larger = [](double m, double v) { return std::abs(v) > m ? std::abs(v) : m; };
+    const double scale = larger(larger(larger(larger(larger(std::abs(a), b), c), d), e), f);
+    const double divide = scale > 0 ? scale : 1.0;
+    a /= divide, b /= divide, c /= divide, d /= divide, e /= divide, f /= divide;
+    const double c0 = a * b * c + 2 * d * e * f - a * f * f - b * e * e - c * d * d;
+    const double c1 = a * b - d * d + a * c - e * e + b * c - f * f;
+    const double c2 = a + b + c;
+    const double c2_over_3 = c2 * inv3;
+    double a_over_3 = (c2 * c2_over_3 - c1) * inv3;
+    a_over_3 = a_over_3 > 0 ? a_over_3 : 0.0;
+    const double half_b = 0.5 * (c0 + c2_over_3 * (2 * c2_over_3 * c2_over_3 - c1));
+    double q = a_over_3 * a_over_3 * a_over_3 - half_b * half_b;
+    q = q > 0 ? q : 0.0;
+    const double rho = std::sqrt(a_over_3);
+    const double theta = polynomial_atan2_upper(std::sqrt(q), half_b) * inv3;
+    const double cos_theta = cos_third(theta), sin_theta = sin_third(theta);
+    const double r0 = c2_over_3 - rho * (cos_theta + sqrt3 * sin_theta);
+    const double r1 = c2_over_3 - rho * (cos_theta - sqrt3 * sin_theta);
+    const double r2 = c2_over_3 + 2 * rho * cos_theta;
+    const bool diagonal = xy == 0 && xz == 0 && yz == 0;
+    const double l0 = diagonal ? xx : r0 * scale + shift, l1 = diagonal ? yy : r1 * scale + shift,
+                 l2 = diagonal ? zz : r2 * scale + shift;
+    const double x = std::abs(l0), y = std::abs(l1), z = std::abs(l2);
+    const double hi = x > y ? x : y, lo = x > y ? y : x;
+    const double largest = hi > z ? hi : z, middle = hi > z ? (lo > z ? lo : z) : hi;
+    out[i] = unit * ((largest + middle) / 2);
+  }
+}
 
 std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacency& adj, std::span<const double> radii,
                                                  double unit, const std::vector<std::vector<double>>* known,
@@ -90,7 +149,9 @@ std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacen
     std::vector<Edge> pending, next;  // the edges that left the last ball, and this one
     std::vector<double> num, den;     // per edge of next, its clip t = num / den
     std::vector<Sym3> inside(scales), clipped(scales);
-#pragma omp for schedule(dynamic, 256)
+    auto batch = std::make_unique<TensorBatch>();
+    batch->unit = unit;
+#pragma omp for schedule(dynamic, 256) nowait
     for (std::size_t c = 0; c < n; ++c) {
       if (ring_offset[c] == ring_offset[c + 1]) continue;
       if (reuse && unchanged[c]) {  // the same ball on both meshes: the same bits
@@ -162,9 +223,10 @@ std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacen
         for (int j = 0; j < 6; ++j) whole[j] += inside[s][j], t[j] += whole[j];
         const double area = kPi * radii[s] * radii[s];
         for (double& x : t) x /= area;
-        out[s][c] = unit * mean_of_largest_two(t);
+        batch->add(t, &out[s][c]);
       }
     }
+    batch->flush();
   }
   return out;
 }

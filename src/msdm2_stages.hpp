@@ -24,6 +24,15 @@ std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacen
                                                  const std::vector<std::vector<double>>* known = nullptr,
                                                  std::span<const std::uint8_t> unchanged = {});
 
+// For n symmetric 3x3 tensors (t[0..5][i]: xx, yy, zz, xy, xz, yz), the mean
+// of the two largest eigenvalues in absolute value, times unit, into out.
+// Eigen's closed form (SelfAdjointEigenSolver::computeDirect: shift by the
+// mean eigenvalue, scale to [-1, 1], the characteristic cubic's trigonometric
+// roots, in its order of operations) with tpdm's atan2 (angle.hpp) and cos
+// and sin series in place of the C library's, so that the loop vectorises;
+// a diagonal tensor gives its diagonal. The same bits in every clone.
+void msdm2_mean_of_largest_two(const double* const* t, std::size_t n, double unit, double* out);
+
 // Each vertex of `sampled` on `target`: its closest point, the triangle, and
 // the weights of that triangle's three vertices for interpolating a value.
 struct Msdm2Match {

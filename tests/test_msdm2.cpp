@@ -1,10 +1,14 @@
 // MSDM2 (src/msdm2*.cpp): MEPP2's values on the Bimba pair, zero for
 // identical meshes, monotone in noise, invariant to translation and scale
 // (not to rotation: its radii come from the axis-aligned box), the same bits
-// for any thread count.
+// for any thread count; its curvature's eigenvalues against Eigen's.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "pairs.hpp"
 #include "surfaces.hpp"
@@ -188,4 +192,58 @@ TEST(Msdm2, EmptyMeshesAndBadOptionsAreErrors) {
   o = {};
   o.pooling_exponent = 0.5;
   EXPECT_THROW(validate(o), Error);
+}
+
+TEST(Msdm2, CurvatureEigenvaluesAsAccurateAsEigensClosedForm) {
+  // Random symmetric tensors of every kind a ball gives (a zero eigenvalue,
+  // two or three equal, either sign), over 16 orders of magnitude.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Eigen::Matrix3d> tensors;
+  for (int k = 0; k < 4000; ++k) {
+    const Eigen::Matrix3d r = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    Eigen::Vector3d l(u(rng), u(rng), u(rng));
+    if (k % 4 == 1) l[0] = 0;            // a flat direction, as the normal's
+    if (k % 4 == 2) l[1] = l[2];         // two equal
+    if (k % 4 == 3) l[1] = l[2] = l[0];  // an umbilic
+    tensors.push_back(std::pow(10.0, 8 * u(rng)) * r * l.asDiagonal() * r.transpose());
+  }
+  tensors.push_back(Eigen::Matrix3d::Zero());
+  tensors.push_back(Eigen::Vector3d(2, -5, 0.5).asDiagonal());
+  std::vector<double> column[6];
+  for (const Eigen::Matrix3d& t : tensors) {
+    const double v[6] = {t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(0, 2), t(1, 2)};
+    for (int j = 0; j < 6; ++j) column[j].push_back(v[j]);
+  }
+  const double* columns[6] = {column[0].data(), column[1].data(), column[2].data(),
+                              column[3].data(), column[4].data(), column[5].data()};
+  std::vector<double> out(tensors.size());
+  detail::msdm2_mean_of_largest_two(columns, tensors.size(), 2.0, out.data());
+  auto mean_of_largest_two = [](const Eigen::Vector3d& lambda) {
+    std::array<double, 3> a = {std::abs(lambda[0]), std::abs(lambda[1]), std::abs(lambda[2])};
+    std::sort(a.begin(), a.end());
+    return std::array<double, 2>{(a[2] + a[1]) / 2, a[2]};
+  };
+  // Against QR (accurate to the last bits): within 1e-13 of the largest
+  // |eigenvalue| where the eigenvalues are apart; where two are equal, the
+  // trigonometric closed form is good to about 1e-8 only, ours as Eigen's.
+  int distinct = 0;
+  double worst = 0, worst_direct = 0;
+  for (std::size_t k = 0; k < tensors.size(); ++k) {
+    const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(tensors[k], Eigen::EigenvaluesOnly).eigenvalues();
+    const auto [exact, largest] = mean_of_largest_two(l);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> direct;
+    direct.computeDirect(tensors[k], Eigen::EigenvaluesOnly);  // the formula, with the C library's trigonometry
+    const double error = std::abs(out[k] - 2.0 * exact) / 2, error_direct = std::abs(mean_of_largest_two(direct.eigenvalues())[0] - exact);
+    ASSERT_LE(error, 1e-8 * largest) << "tensor " << k;
+    worst = std::max(worst, largest > 0 ? error / largest : 0.0);
+    worst_direct = std::max(worst_direct, largest > 0 ? error_direct / largest : 0.0);
+    if (k % 4 > 1 || std::min(l[1] - l[0], l[2] - l[1]) < 1e-2 * largest) continue;
+    ++distinct;
+    ASSERT_LE(error, 1e-13 * largest) << "tensor " << k;
+  }
+  EXPECT_LE(worst, 2 * worst_direct);  // no worse than the closed form with the C library's trigonometry
+  EXPECT_GT(distinct, 1500);
+  EXPECT_EQ(out[tensors.size() - 2], 0.0);
+  EXPECT_EQ(out[tensors.size() - 1], 5.0 + 2.0);  // a diagonal tensor: its diagonal, exactly
 }
