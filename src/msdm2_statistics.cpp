@@ -200,7 +200,6 @@ TPDM_CLONES void crossing_roots(const double* qa, const double* qb, const double
   }
 }
 
-
 // The Gaussian-weighted statistics of one scale's m samples (MEPP2's
 // compute_statistics): the weights' sums, the weighted means, the weighted
 // squared deviations and the deviations' products with the second weights.
@@ -214,7 +213,7 @@ struct Moments {
 constexpr std::size_t kParts = 8;
 using Parts = double __attribute__((vector_size(kParts * sizeof(double))));
 
-inline double sum_of_parts(const Parts& p) {
+__attribute__((always_inline)) inline double sum_of_parts(const Parts& p) {
   return ((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + (p[6] + p[7]));
 }
 
