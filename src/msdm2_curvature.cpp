@@ -44,7 +44,8 @@ struct TensorBatch {
   double t[6][kSize];
   double* to[kSize];
   std::size_t count = 0;
-  double unit = 1;
+  const double unit;
+  explicit TensorBatch(double u) : unit(u) {}
   void add(const Sym3& s, double* where) {
     for (int j = 0; j < 6; ++j) t[j][count] = s[j];
     to[count++] = where;
@@ -63,12 +64,6 @@ struct TensorBatch {
 struct Edge {
   Index from, to, id;
 };
-
-// Room for `more` entries after the first `used` of v (the buffers only grow).
-template <class T>
-inline void room(std::vector<T>& v, std::size_t used, std::size_t more) {
-  if (used + more > v.size()) [[unlikely]] v.resize(2 * (used + more));
-}
 
 }  // namespace
 
@@ -149,8 +144,7 @@ std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacen
     std::vector<Edge> pending, next;  // the edges that left the last ball, and this one
     std::vector<double> num, den;     // per edge of next, its clip t = num / den
     std::vector<Sym3> inside(scales), clipped(scales);
-    auto batch = std::make_unique<TensorBatch>();
-    batch->unit = unit;
+    auto batch = std::make_unique<TensorBatch>(unit);
 #pragma omp for schedule(dynamic, 256) nowait
     for (std::size_t c = 0; c < n; ++c) {
       if (ring_offset[c] == ring_offset[c + 1]) continue;

@@ -13,6 +13,13 @@
 
 namespace tpdm::detail {
 
+// Room for `more` entries after the first `used` of v: the walks' buffers
+// only grow, and keep their counts themselves.
+template <class T>
+inline void room(std::vector<T>& v, std::size_t used, std::size_t more) {
+  if (used + more > v.size()) [[unlikely]] v.resize(2 * (used + more));
+}
+
 // Per radius (increasing) and vertex, the mean of the two largest principal
 // curvatures in absolute value times `unit`: the normal-cycle tensor summed
 // over the edges that MEPP2's walk reaches within the radius, over pi r^2.

@@ -93,12 +93,6 @@ struct Walk {
   std::vector<double> w1, w2, c1, c2;         // per scale and sample, the weights and the values
 };
 
-// Room for `more` entries after the first `used` of v (a walk's buffers only grow).
-template <class T>
-inline void room(std::vector<T>& v, std::size_t used, std::size_t more) {
-  if (used + more > v.size()) [[unlikely]] v.resize(2 * (used + more));
-}
-
 void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match, std::span<const double> radii,
                 Index c, Walk& k) {
   if (++k.mark == 0) std::fill(k.stamp.begin(), k.stamp.end(), 0), k.mark = 1;
