@@ -6,7 +6,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -38,6 +42,109 @@ TEST(Msdm2, BimbaPairGivesMepp2sValues) {
   for (double x : r.local) EXPECT_TRUE(x >= 0 && x < 1) << x;
   // One direction alone is the same number.
   EXPECT_EQ(msdm2_direction(deformed, original).msdm2, r.msdm2);
+}
+
+namespace {
+
+// MEPP2's map of local MSDM2 (tests/data/mepp2_msdm2_*.csv: MEPP2's
+// reference outputs, vertex colours from the 256-colour LUT of its
+// test_msdm2): each vertex's level in that LUT. The LUT runs from dark blue
+// through blue, cyan, yellow and red to dark red in steps of 1/64; the files
+// round its entries to 4 digits, so a colour's level is its nearest entry.
+struct Mepp2Map {
+  std::vector<Index> vertex;
+  std::vector<int> level;
+};
+
+std::array<double, 3> mepp2_lut(int i) {
+  if (i < 32) return {0, 0, (33 + i) / 64.0};
+  if (i < 96) return {0, (i - 31) / 64.0, 1};
+  if (i < 160) return {(i - 95) / 64.0, 1, std::min(1.0, (160 - i) / 64.0)};
+  if (i < 224) return {1, (224 - i) / 64.0, 0};
+  return {(288 - i) / 64.0, 0, 0};
+}
+
+Mepp2Map read_mepp2_map(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << path;
+  Mepp2Map m;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'v') continue;
+    std::istringstream row(line);
+    Index v;
+    double c[3];
+    char comma;
+    row >> v >> comma >> c[0] >> comma >> c[1] >> comma >> c[2];
+    int best = 0;
+    double best_d = INFINITY;
+    for (int i = 0; i < 256; ++i) {
+      const auto e = mepp2_lut(i);
+      const double d = std::hypot(e[0] - c[0], e[1] - c[1], e[2] - c[2]);
+      if (d < best_d) best_d = d, best = i;
+    }
+    EXPECT_LT(best_d, 1e-4) << "not a colour of the LUT: " << line;
+    m.vertex.push_back(v);
+    m.level.push_back(best);
+  }
+  return m;
+}
+
+double pearson(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / n, my += y[i] / n;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  return sxy / std::sqrt(sxx * syy);
+}
+
+}  // namespace
+
+// Issue 16: per-vertex values that correlate with MEPP2's above 0.99. MEPP2
+// writes only colours, so each value is compared with its colour's level:
+// the correlation, and the level that MEPP2's rule (floor(255 (v - min) /
+// (max - min)) over the mesh) gives tpdm's own value, equal to MEPP2's
+// within one for nearly every vertex. Bimba has one connectivity for both
+// meshes (a sample of 1,469 vertices); the cow is compared with a
+// simplification of itself to 148 vertices (every vertex).
+TEST(Msdm2, PerVertexValuesFollowMepp2sMap) {
+  struct Case {
+    std::string reference, distorted, map;
+    double within_one;  // the least fraction of vertices whose level is MEPP2's within one
+  };
+  const Case cases[] = {
+      {TPDM_REPO_DATA "/bimba.off", TPDM_TEST_DATA "/bimba_deformed.obj", TPDM_TEST_DATA "/mepp2_msdm2_bimba.csv",
+       0.95},  // 0.977 today
+      {TPDM_TEST_DATA "/cow.off", TPDM_TEST_DATA "/cow_simp.off", TPDM_TEST_DATA "/mepp2_msdm2_cow_simp.csv",
+       1.0},  // every level equal today
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.map);
+    const Mesh reference = read_mesh(c.reference), distorted = read_mesh(c.distorted);
+    Msdm2Options o;
+    o.both_directions = false;
+    const Msdm2Result r = msdm2(reference, distorted, o);
+    const Mepp2Map m = read_mepp2_map(c.map);
+    ASSERT_GT(m.vertex.size(), 100u);
+    const auto [lo, hi] = std::minmax_element(r.local.begin(), r.local.end());
+    std::vector<double> ours, theirs;
+    std::size_t close = 0;
+    for (std::size_t i = 0; i < m.vertex.size(); ++i) {
+      ASSERT_LT(m.vertex[i], r.local.size());
+      const double v = r.local[m.vertex[i]];
+      ours.push_back(v);
+      theirs.push_back(m.level[i]);
+      const int level = static_cast<int>(std::floor(255 * (v - *lo) / (*hi - *lo)));
+      close += std::abs(level - m.level[i]) <= 1;
+    }
+    EXPECT_GT(pearson(ours, theirs), 0.99);  // 0.9999 on both today
+    EXPECT_GE(static_cast<double>(close) / m.vertex.size(), c.within_one);
+  }
 }
 
 TEST(Msdm2, IdenticalMeshesGiveZeroAndNoiseRaisesIt) {
