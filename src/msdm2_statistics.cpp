@@ -149,8 +149,17 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
         edge(x[0], x[1], p, e, e.dot(u), u.squaredNorm() - r2);
       }
     }
-    while (sp > 0) {
-      const Index v = stack[--sp];
+    // Breadth first, so that the rings of the vertices next in the queue can
+    // be fetched while this one's are tested. MEPP2 goes depth first, in its
+    // own ring order: the samples are the same (the vertices reached do not
+    // depend on the order), only the sums take them in another order; where
+    // two vertices coincide, an edge of zero length is a crossing only while
+    // its far end is not yet reached, which does depend on the order.
+    std::size_t head = 0;
+    while (head < sp) {
+      const Index v = stack[head++];
+      if (head + 3 < sp) __builtin_prefetch(ring_vertex + ring_offset[stack[head + 3]]);
+      if (head + 7 < sp) __builtin_prefetch(ring_offset + stack[head + 7]);
       const Index* w = ring_vertex + ring_offset[v];
       const Index* const w_end = ring_vertex + ring_offset[v + 1];
       const std::size_t degree = w_end - w;
