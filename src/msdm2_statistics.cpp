@@ -83,8 +83,7 @@ struct Walk {
   std::vector<std::uint32_t> stamp;
   std::uint32_t mark = 0;
   // The buffers below only grow (room()); the walk keeps its counts.
-  std::vector<Index> stack;
-  std::vector<Index> vertex;                  // the vertices reached
+  std::vector<Index> vertex;                  // the vertices reached, in the order of the walk (its queue)
   std::vector<double> d1, d2;                 // their squared distances to the centre, and their matches' to its match
   std::vector<std::size_t> vertex_end;        // per scale, the end of its vertices (they are a prefix)
   std::vector<std::array<Index, 2>> crossing; // per scale, the edges that leave its ball
@@ -102,7 +101,7 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
   const Index* const ring_vertex = adj.ring_vertex.data();
   const Index* const ring_offset = adj.ring_offset.data();
   const Vec3 o = points[c];
-  room(k.vertex, 0, 1), room(k.d1, 0, 1), room(k.stack, 0, 1);
+  room(k.vertex, 0, 1), room(k.d1, 0, 1);
   k.vertex[0] = c, k.d1[0] = 0.0;
   std::size_t nv = 1, nc = 0;  // the vertices and crossings so far
   k.vertex_end.clear();
@@ -111,18 +110,17 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
   std::size_t left = 0, left_end = 0;  // the crossings of the last scale
   for (std::size_t scale = 0; scale < radii.size(); ++scale) {
     const double r2 = radii[scale] * radii[scale];
-    std::size_t sp = 0;
-    if (scale == 0) k.stack[0] = c, sp = 1;
+    // The queue: the vertices that this scale reaches (the centre at the first).
+    std::size_t head = scale == 0 ? 0 : nv;
     Index* vertex = nullptr;
     double* d1 = nullptr;
-    Index* stack = nullptr;
     std::array<Index, 2>* crossing = nullptr;
     double *qa = nullptr, *qb = nullptr, *qc = nullptr;
     // Room in every buffer for `more` entries of each, and the pointers to them.
     auto grow = [&](std::size_t more) {
-      room(k.vertex, nv, more), room(k.d1, nv, more), room(k.stack, sp, more), room(k.crossing, nc, more);
+      room(k.vertex, nv, more), room(k.d1, nv, more), room(k.crossing, nc, more);
       room(k.qa, nc, more), room(k.qb, nc, more), room(k.qc, nc, more);
-      vertex = k.vertex.data(), d1 = k.d1.data(), stack = k.stack.data(), crossing = k.crossing.data();
+      vertex = k.vertex.data(), d1 = k.d1.data(), crossing = k.crossing.data();
       qa = k.qa.data(), qb = k.qb.data(), qc = k.qc.data();
     };
     grow(left_end - left);
@@ -134,7 +132,6 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
       const double dw = (q - o).squaredNorm();
       if (dw < r2 && q != p) {
         stamp[w] = mark;
-        stack[sp++] = w;
         vertex[nv] = w, d1[nv++] = dw;
       } else {
         qa[nc] = e.squaredNorm(), qb[nc] = 2 * eu, qc[nc] = uu;
@@ -155,15 +152,14 @@ void walk_balls(const Mesh& mesh, const Adjacency& adj, const Msdm2Match& match,
     // depend on the order), only the sums take them in another order; where
     // two vertices coincide, an edge of zero length is a crossing only while
     // its far end is not yet reached, which does depend on the order.
-    std::size_t head = 0;
-    while (head < sp) {
-      const Index v = stack[head++];
-      if (head + 3 < sp) __builtin_prefetch(ring_vertex + ring_offset[stack[head + 3]]);
-      if (head + 7 < sp) __builtin_prefetch(ring_offset + stack[head + 7]);
+    while (head < nv) {
+      const Index v = vertex[head++];
+      if (head + 3 < nv) __builtin_prefetch(ring_vertex + ring_offset[vertex[head + 3]]);
+      if (head + 7 < nv) __builtin_prefetch(ring_offset + vertex[head + 7]);
       const Index* w = ring_vertex + ring_offset[v];
       const Index* const w_end = ring_vertex + ring_offset[v + 1];
       const std::size_t degree = w_end - w;
-      if (nv + degree > k.vertex.size() || sp + degree > k.stack.size() || nc + degree > k.crossing.size()) [[unlikely]]
+      if (nv + degree > k.vertex.size() || nc + degree > k.crossing.size()) [[unlikely]]
         grow(degree);
       const Vec3 p = points[v];
       const Vec3 u = p - o;
