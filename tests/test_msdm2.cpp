@@ -9,9 +9,9 @@
 #include <array>
 #include <cmath>
 #include <fstream>
-#include <sstream>
-#include <string>
+#include <iterator>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "pairs.hpp"
@@ -21,6 +21,8 @@
 #include "tpdm/io.hpp"
 #include "tpdm/msdm2.hpp"
 #include "tpdm/parallel.hpp"
+#include "tpdm/validation.hpp"
+#include "csv.hpp"
 #include "msdm2_stages.hpp"
 #include "unchanged_balls.hpp"
 
@@ -65,17 +67,16 @@ std::array<double, 3> mepp2_lut(int i) {
 }
 
 Mepp2Map read_mepp2_map(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   EXPECT_TRUE(in) << path;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<detail::CsvLine> rows = detail::parse_csv(text, path);
   Mepp2Map m;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'v') continue;
-    std::istringstream row(line);
-    Index v;
-    double c[3];
-    char comma;
-    row >> v >> comma >> c[0] >> comma >> c[1] >> comma >> c[2];
+  for (std::size_t r = 1; r < rows.size(); ++r) {  // after the header: vertex,r,g,b
+    const std::vector<std::string>& f = rows[r].fields;
+    EXPECT_EQ(f.size(), 4u) << path << ":" << rows[r].line;
+    if (f.size() != 4) continue;
+    const double c[3] = {std::stod(f[1]), std::stod(f[2]), std::stod(f[3])};
     int best = 0;
     double best_d = INFINITY;
     for (int i = 0; i < 256; ++i) {
@@ -83,24 +84,11 @@ Mepp2Map read_mepp2_map(const std::string& path) {
       const double d = std::hypot(e[0] - c[0], e[1] - c[1], e[2] - c[2]);
       if (d < best_d) best_d = d, best = i;
     }
-    EXPECT_LT(best_d, 1e-4) << "not a colour of the LUT: " << line;
-    m.vertex.push_back(v);
+    EXPECT_LT(best_d, 1e-4) << "not a colour of the LUT: " << path << ":" << rows[r].line;
+    m.vertex.push_back(static_cast<Index>(std::stoul(f[0])));
     m.level.push_back(best);
   }
   return m;
-}
-
-double pearson(const std::vector<double>& x, const std::vector<double>& y) {
-  const double n = static_cast<double>(x.size());
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / n, my += y[i] / n;
-  double sxy = 0, sxx = 0, syy = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sxy += (x[i] - mx) * (y[i] - my);
-    sxx += (x[i] - mx) * (x[i] - mx);
-    syy += (y[i] - my) * (y[i] - my);
-  }
-  return sxy / std::sqrt(sxx * syy);
 }
 
 }  // namespace
