@@ -31,6 +31,7 @@ add_executable(tpdm_tests
   test_render_command.cpp
   test_exp_negative.cpp
   test_fmpd.cpp
+  msdm2_reference.cpp
   test_msdm2.cpp
   test_pair_structures.cpp
   test_unchanged_balls.cpp

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "msdm2_reference.hpp"
 #include "pairs.hpp"
 #include "surfaces.hpp"
 #include "tpdm/distortion.hpp"
@@ -132,6 +133,53 @@ TEST(Msdm2, PerVertexValuesFollowMepp2sMap) {
     }
     EXPECT_GT(pearson(ours, theirs), 0.99);  // 0.9999 on both today
     EXPECT_GE(static_cast<double>(close) / m.vertex.size(), c.within_one);
+  }
+}
+
+// Every local value equals that of a plain, slow reading of MEPP2's
+// algorithm (tests/msdm2_reference.cpp: each scale alone, depth-first walks
+// with a set, every triangle tried for each closest point, Eigen's iterative
+// eigenvalues, one running sum per statistic), to rounding: what the fast
+// stages change (one walk for the nested balls, breadth first, the sums in
+// parts, the closed-form eigenvalues, the vectorised exp, the bounded
+// matching, the balls left alone) changes no number. Bimba in both
+// directions (at this resolution a curvature ball holds its centre alone, a
+// neighbourhood about 20 samples), the cow's simplification onto the cow (no
+// common connectivity), and a noisy torus both ways with radii ten times
+// MEPP2's (6 vertices in the largest curvature ball, about 220 samples in
+// the largest neighbourhood). Worst difference today: 9e-14.
+TEST(Msdm2, EveryLocalValueIsThatOfAPlainReadingOfMepp2) {
+  const Mesh original = read_mesh(TPDM_REPO_DATA "/bimba.off");
+  const Mesh deformed = read_mesh(TPDM_TEST_DATA "/bimba_deformed.obj");
+  const Mesh cow = read_mesh(TPDM_TEST_DATA "/cow.off"), cow_simp = read_mesh(TPDM_TEST_DATA "/cow_simp.off");
+  const Mesh ring = torus(1.0, 0.4, 60, 30), noisy_ring = noisy(ring, 0.004, Region::all, 3);
+  Msdm2Options wide;
+  wide.radius_first = 0.02, wide.radius_step = 0.01;
+  struct Case {
+    const char* name;
+    const Mesh &sampled, &target;
+    Msdm2Options options;
+  };
+  const Case cases[] = {{"Bimba, deformed onto original", deformed, original, {}},
+                        {"Bimba, original onto deformed", original, deformed, {}},
+                        {"cow_simp onto cow", cow_simp, cow, {}},
+                        {"torus, noisy onto smooth, wide radii", noisy_ring, ring, wide},
+                        {"torus, smooth onto noisy, wide radii", ring, noisy_ring, wide}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    // The triangles of tpdm's matching, for the closest points that are ties.
+    const SurfaceIndex index(c.target);
+    const std::vector<Index> faces = detail::msdm2_match(c.sampled, c.target, index, false).face;
+    const std::vector<double> plain = msdm2_reference_local(c.sampled, c.target, c.options, &faces);
+    const Msdm2Direction fast = msdm2_direction(c.sampled, c.target, c.options);
+    ASSERT_EQ(fast.local.size(), plain.size());
+    double worst = 0, largest = 0;
+    for (std::size_t v = 0; v < plain.size(); ++v) {
+      worst = std::max(worst, std::abs(fast.local[v] - plain[v]));
+      largest = std::max(largest, plain[v]);
+    }
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_GT(largest, 0.05);  // a distortion the values see
   }
 }
 
