@@ -145,14 +145,16 @@ TEST(Msdm2, PerVertexValuesFollowMepp2sMap) {
 // matching, the balls left alone) changes no number. Bimba in both
 // directions (at this resolution a curvature ball holds its centre alone, a
 // neighbourhood about 20 samples), the cow's simplification onto the cow (no
-// common connectivity), and a noisy torus both ways with radii ten times
-// MEPP2's (6 vertices in the largest curvature ball, about 220 samples in
-// the largest neighbourhood). Worst difference today: 9e-14.
+// common connectivity), and a noisy torus and a noisy open hemisphere (its
+// border edges add nothing) both ways with radii ten times MEPP2's (on the
+// torus 6 vertices in the largest curvature ball, about 220 samples in the
+// largest neighbourhood). Worst difference today: 9e-14.
 TEST(Msdm2, EveryLocalValueIsThatOfAPlainReadingOfMepp2) {
   const Mesh original = read_mesh(TPDM_REPO_DATA "/bimba.off");
   const Mesh deformed = read_mesh(TPDM_TEST_DATA "/bimba_deformed.obj");
   const Mesh cow = read_mesh(TPDM_TEST_DATA "/cow.off"), cow_simp = read_mesh(TPDM_TEST_DATA "/cow_simp.off");
   const Mesh ring = torus(1.0, 0.4, 60, 30), noisy_ring = noisy(ring, 0.004, Region::all, 3);
+  const Mesh cap = hemisphere(1.0, 20, 60), noisy_cap = noisy(cap, 0.004, Region::all, 5);
   Msdm2Options wide;
   wide.radius_first = 0.02, wide.radius_step = 0.01;
   struct Case {
@@ -164,7 +166,9 @@ TEST(Msdm2, EveryLocalValueIsThatOfAPlainReadingOfMepp2) {
                         {"Bimba, original onto deformed", original, deformed, {}},
                         {"cow_simp onto cow", cow_simp, cow, {}},
                         {"torus, noisy onto smooth, wide radii", noisy_ring, ring, wide},
-                        {"torus, smooth onto noisy, wide radii", ring, noisy_ring, wide}};
+                        {"torus, smooth onto noisy, wide radii", ring, noisy_ring, wide},
+                        {"hemisphere (a border), noisy onto smooth, wide radii", noisy_cap, cap, wide},
+                        {"hemisphere, smooth onto noisy, wide radii", cap, noisy_cap, wide}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     // The triangles of tpdm's matching, for the closest points that are ties.
