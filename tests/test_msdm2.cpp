@@ -145,16 +145,20 @@ TEST(Msdm2, PerVertexValuesFollowMepp2sMap) {
 // matching, the balls left alone) changes no number. Bimba in both
 // directions (at this resolution a curvature ball holds its centre alone, a
 // neighbourhood about 20 samples), the cow's simplification onto the cow (no
-// common connectivity), and a noisy torus and a noisy open hemisphere (its
+// common connectivity), a noisy torus and a noisy open hemisphere (its
 // border edges add nothing) both ways with radii ten times MEPP2's (on the
 // torus 6 vertices in the largest curvature ball, about 220 samples in the
-// largest neighbourhood). Worst difference today: 9e-14.
+// largest neighbourhood), and the torus moved in a region only (the centres
+// left alone). Worst difference today: 9e-14.
 TEST(Msdm2, EveryLocalValueIsThatOfAPlainReadingOfMepp2) {
   const Mesh original = read_mesh(TPDM_REPO_DATA "/bimba.off");
   const Mesh deformed = read_mesh(TPDM_TEST_DATA "/bimba_deformed.obj");
   const Mesh cow = read_mesh(TPDM_TEST_DATA "/cow.off"), cow_simp = read_mesh(TPDM_TEST_DATA "/cow_simp.off");
   const Mesh ring = torus(1.0, 0.4, 60, 30), noisy_ring = noisy(ring, 0.004, Region::all, 3);
   const Mesh cap = hemisphere(1.0, 20, 60), noisy_cap = noisy(cap, 0.004, Region::all, 5);
+  Mesh patch = ring;  // moved where x > 0.6 only: msdm2_direction skips the centres that no moved vertex reaches
+  for (std::size_t v = 0; v < patch.points.size(); ++v)
+    if (ring.points[v][0] > 0.6) patch.points[v] = noisy_ring.points[v];
   Msdm2Options wide;
   wide.radius_first = 0.02, wide.radius_step = 0.01;
   struct Case {
@@ -168,7 +172,8 @@ TEST(Msdm2, EveryLocalValueIsThatOfAPlainReadingOfMepp2) {
                         {"torus, noisy onto smooth, wide radii", noisy_ring, ring, wide},
                         {"torus, smooth onto noisy, wide radii", ring, noisy_ring, wide},
                         {"hemisphere (a border), noisy onto smooth, wide radii", noisy_cap, cap, wide},
-                        {"hemisphere, smooth onto noisy, wide radii", cap, noisy_cap, wide}};
+                        {"hemisphere, smooth onto noisy, wide radii", cap, noisy_cap, wide},
+                        {"torus, noisy where x > 0.6, onto smooth", patch, ring, {}}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     // The triangles of tpdm's matching, for the closest points that are ties.
@@ -185,6 +190,13 @@ TEST(Msdm2, EveryLocalValueIsThatOfAPlainReadingOfMepp2) {
     EXPECT_LT(worst, 1e-12);
     EXPECT_GT(largest, 0.05);  // a distortion the values see
   }
+  // The last case has centres that msdm2_direction leaves out (their score is 0).
+  const Adjacency adj = build_adjacency(patch);
+  const BoundingBox box = bounding_box(patch);
+  const double side = (box.max - box.min).maxCoeff();
+  const double reach = 5 * 0.004 * side + 0.004 * side + detail::longest_edge(patch, adj);
+  const std::vector<std::uint8_t> quiet = detail::unchanged_balls(patch, adj, ring, reach);
+  EXPECT_GT(std::count(quiet.begin(), quiet.end(), 1), static_cast<std::ptrdiff_t>(patch.points.size() / 4));
 }
 
 TEST(Msdm2, IdenticalMeshesGiveZeroAndNoiseRaisesIt) {
