@@ -136,6 +136,40 @@ TEST(Msdm2, PerVertexValuesFollowMepp2sMap) {
   }
 }
 
+// Where tpdm's Bimba map differs most from MEPP2's (6 levels off by 5 to 14,
+// around vertices 71-72 and 4967-4970), the cause is two ties of the
+// matching: vertices 71 and 2142 have their closest point on an edge that two
+// reference triangles share, MEPP2's interpolation depends on which one is
+// taken, and tpdm takes the smaller index (docs/metrics.md). With the other
+// triangle at these two vertices alone (the plain reference, which takes the
+// triangles it is given at ties), every level is within four of MEPP2's.
+TEST(Msdm2, BimbasLargestDifferencesFromMepp2AreTwoTiesOfTheMatching) {
+  const Mesh original = read_mesh(TPDM_REPO_DATA "/bimba.off");
+  const Mesh deformed = read_mesh(TPDM_TEST_DATA "/bimba_deformed.obj");
+  const Mepp2Map m = read_mepp2_map(TPDM_TEST_DATA "/mepp2_msdm2_bimba.csv");
+  const SurfaceIndex index(original);
+  std::vector<Index> faces = detail::msdm2_match(deformed, original, index, false).face;
+  ASSERT_EQ(faces[71], 46u);
+  ASSERT_EQ(faces[2142], 7638u);
+  auto worst_level = [&](const std::vector<double>& local, double& within_one) {
+    const auto [lo, hi] = std::minmax_element(local.begin(), local.end());
+    int worst = 0;
+    std::size_t close = 0;
+    for (std::size_t i = 0; i < m.vertex.size(); ++i) {
+      const int level = static_cast<int>(std::floor(255 * (local[m.vertex[i]] - *lo) / (*hi - *lo)));
+      worst = std::max(worst, std::abs(level - m.level[i]));
+      close += std::abs(level - m.level[i]) <= 1;
+    }
+    within_one = static_cast<double>(close) / m.vertex.size();
+    return worst;
+  };
+  double as_tpdm = 0, as_mepp2 = 0;
+  EXPECT_GE(worst_level(msdm2_reference_local(deformed, original, {}, &faces), as_tpdm), 9);  // 14 today
+  faces[71] = 47, faces[2142] = 7639;  // the other triangle at each tie
+  EXPECT_LE(worst_level(msdm2_reference_local(deformed, original, {}, &faces), as_mepp2), 4);
+  EXPECT_GT(as_mepp2, as_tpdm);  // 98.5 % within one, from 97.7 %
+}
+
 // Every local value equals that of a plain, slow reading of MEPP2's
 // algorithm (tests/msdm2_reference.cpp: each scale alone, depth-first walks
 // with a set, every triangle tried for each closest point, Eigen's iterative
