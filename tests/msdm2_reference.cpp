@@ -64,6 +64,27 @@ bool clip_for_statistics(const Vec3& o, double r, const Vec3& p, Vec3& e) {
   return true;
 }
 
+// MEPP2's walk from c: depth first, from c along every edge, from any other
+// vertex reached along the edges that lead away from c. edge(v, w, p, e)
+// sees each such edge (p the point of v, e = w - p, which it may clip) and
+// returns whether w is inside; reached(w) is called once per vertex reached.
+template <class Edge, class Reached>
+void walk_outward(const Mesh& m, const Rings& rings, Index c, Edge edge, Reached reached) {
+  const Vec3 o = m.points[c];
+  std::set<Index> seen{c};
+  std::vector<Index> stack{c};
+  while (!stack.empty()) {
+    const Index v = stack.back();
+    stack.pop_back();
+    const Vec3 p = m.points[v];
+    for (const Index w : rings.around[v]) {
+      Vec3 e = m.points[w] - p;
+      if (v != c && !(e.dot(p - o) > 0)) continue;
+      if (edge(v, w, p, e) && seen.insert(w).second) stack.push_back(w), reached(w);
+    }
+  }
+}
+
 // (|k1| + |k2|) / 2 x unit at every vertex, the ball of radius r.
 std::vector<double> curvature(const Mesh& m, const Rings& rings, double r, double unit) {
   std::vector<double> out(m.points.size(), 0.0);
@@ -71,26 +92,18 @@ std::vector<double> curvature(const Mesh& m, const Rings& rings, double r, doubl
     if (rings.around[c].empty()) continue;
     const Vec3 o = m.points[c];
     Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
-    std::set<Index> reached{c};
-    std::vector<Index> stack{c};
-    while (!stack.empty()) {
-      const Index v = stack.back();
-      stack.pop_back();
-      const Vec3 p = m.points[v];
-      for (const Index w : rings.around[v]) {
-        Vec3 e = m.points[w] - p;
-        if (v != c && !(e.dot(p - o) > 0)) continue;
-        const bool cut = clip_for_curvature(o, r, p, e);
-        const auto f1 = rings.left.find({w, v}), f2 = rings.left.find({v, w});
-        const double length = e.norm();
-        if (f1 != rings.left.end() && f2 != rings.left.end() && length > 0) {
-          const double sine = unit_normal(m, f1->second).cross(unit_normal(m, f2->second)).dot(e) / length;
-          const double beta = std::asin(std::clamp(sine, -1.0, 1.0));
-          tensor += (beta / length) * (e * e.transpose());
-        }
-        if (!cut && reached.insert(w).second) stack.push_back(w);
+    auto edge = [&](Index v, Index w, const Vec3& p, Vec3& e) {
+      const bool cut = clip_for_curvature(o, r, p, e);
+      const auto f1 = rings.left.find({w, v}), f2 = rings.left.find({v, w});
+      const double length = e.norm();
+      if (f1 != rings.left.end() && f2 != rings.left.end() && length > 0) {
+        const double sine = unit_normal(m, f1->second).cross(unit_normal(m, f2->second)).dot(e) / length;
+        const double beta = std::asin(std::clamp(sine, -1.0, 1.0));
+        tensor += (beta / length) * (e * e.transpose());
       }
-    }
+      return !cut;
+    };
+    walk_outward(m, rings, c, edge, [](Index) {});
     tensor /= kPi * r * r;
     Eigen::Vector3d k = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(tensor, Eigen::EigenvaluesOnly).eigenvalues();
     std::sort(k.data(), k.data() + 3, [](double x, double y) { return std::abs(x) > std::abs(y); });
@@ -227,46 +240,37 @@ std::vector<double> msdm2_reference_local(const Mesh& s, const Mesh& t, const Ms
       };
       const Vec3 o1 = s.points[c], o2 = matches[c].nearest;
       std::vector<Sample> samples{{c1[c], c2[c], o1, o2}};
-      std::set<Index> reached{c};
-      std::vector<Index> stack{c};
-      while (!stack.empty()) {
-        const Index v = stack.back();
-        stack.pop_back();
-        const Vec3 p = s.points[v];
-        for (const Index w : rs.around[v]) {
-          Vec3 e = s.points[w] - p;
-          if (v != c && !(e.dot(p - o1) > 0)) continue;
-          const double whole = e.norm();
-          if (!clip_for_statistics(o1, big, p, e)) {
-            if (reached.insert(w).second) {
-              stack.push_back(w);
-              samples.push_back({c1[w], c2[w], s.points[w], matches[w].nearest});
-            }
-          } else if (whole > 0) {
-            const double x = e.norm() / whole;
-            samples.push_back({(1 - x) * c1[v] + x * c1[w], (1 - x) * c2[v] + x * c2[w], p + e,
-                               matches[v].nearest + x * (matches[w].nearest - matches[v].nearest)});
-          } else {
-            samples.push_back({c1[w], c2[w], s.points[w], matches[w].nearest});
-          }
+      auto edge = [&](Index v, Index w, const Vec3& p, Vec3& e) {
+        const double whole = e.norm();
+        if (!clip_for_statistics(o1, big, p, e)) return true;
+        if (whole > 0) {
+          const double x = e.norm() / whole;
+          samples.push_back({(1 - x) * c1[v] + x * c1[w], (1 - x) * c2[v] + x * c2[w], p + e,
+                             matches[v].nearest + x * (matches[w].nearest - matches[v].nearest)});
+        } else {
+          samples.push_back({c1[w], c2[w], s.points[w], matches[w].nearest});
         }
-      }
+        return false;
+      };
+      walk_outward(s, rs, c, edge, [&](Index w) { samples.push_back({c1[w], c2[w], s.points[w], matches[w].nearest}); });
       const double sigma = big / 2;
       auto weight = [&](const Vec3& a, const Vec3& b) {
         return std::exp(-(a - b).squaredNorm() / (2 * sigma * sigma)) / (sigma * std::sqrt(2 * kPi));
       };
+      std::vector<std::array<double, 2>> w(samples.size());  // each sample's weights on both sides
       double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
-      for (const Sample& x : samples) {
-        const double w1 = weight(x.p1, o1), w2 = weight(x.p2, o2);
-        sw1 += w1, sw2 += w2, m1 += w1 * x.k1, m2 += w2 * x.k2;
+      for (std::size_t j = 0; j < samples.size(); ++j) {
+        const Sample& x = samples[j];
+        w[j] = {weight(x.p1, o1), weight(x.p2, o2)};
+        sw1 += w[j][0], sw2 += w[j][1], m1 += w[j][0] * x.k1, m2 += w[j][1] * x.k2;
       }
       m1 /= sw1, m2 /= sw2;
       double v1 = 0, v2 = 0, cov = 0;
-      for (const Sample& x : samples) {
-        const double w1 = weight(x.p1, o1), w2 = weight(x.p2, o2);
-        v1 += w1 * (x.k1 - m1) * (x.k1 - m1);
-        v2 += w2 * (x.k2 - m2) * (x.k2 - m2);
-        cov += w2 * (x.k1 - m1) * (x.k2 - m2);
+      for (std::size_t j = 0; j < samples.size(); ++j) {
+        const Sample& x = samples[j];
+        v1 += w[j][0] * (x.k1 - m1) * (x.k1 - m1);
+        v2 += w[j][1] * (x.k2 - m2) * (x.k2 - m2);
+        cov += w[j][1] * (x.k1 - m1) * (x.k2 - m2);
       }
       const double s1 = std::sqrt(v1 / sw1), s2 = std::sqrt(v2 / sw2);
       cov /= sw1;

@@ -92,6 +92,27 @@ Mepp2Map read_mepp2_map(const std::string& path) {
   return m;
 }
 
+// tpdm's local values against MEPP2's levels: each value's level by MEPP2's
+// rule (floor(255 (v - min) / (max - min)) over the mesh), the largest
+// difference from MEPP2's and the share of levels within one.
+struct LevelAgreement {
+  int worst = 0;
+  double within_one = 0;
+};
+
+LevelAgreement compare_levels(const Mepp2Map& m, const std::vector<double>& local) {
+  const auto [lo, hi] = std::minmax_element(local.begin(), local.end());
+  LevelAgreement a;
+  std::size_t close = 0;
+  for (std::size_t i = 0; i < m.vertex.size(); ++i) {
+    const int level = static_cast<int>(std::floor(255 * (local.at(m.vertex[i]) - *lo) / (*hi - *lo)));
+    a.worst = std::max(a.worst, std::abs(level - m.level[i]));
+    close += std::abs(level - m.level[i]) <= 1;
+  }
+  a.within_one = static_cast<double>(close) / m.vertex.size();
+  return a;
+}
+
 }  // namespace
 
 // Issue 16: per-vertex values that correlate with MEPP2's above 0.99. MEPP2
@@ -120,19 +141,14 @@ TEST(Msdm2, PerVertexValuesFollowMepp2sMap) {
     const Msdm2Result r = msdm2(reference, distorted, o);
     const Mepp2Map m = read_mepp2_map(c.map);
     ASSERT_GT(m.vertex.size(), 100u);
-    const auto [lo, hi] = std::minmax_element(r.local.begin(), r.local.end());
     std::vector<double> ours, theirs;
-    std::size_t close = 0;
     for (std::size_t i = 0; i < m.vertex.size(); ++i) {
       ASSERT_LT(m.vertex[i], r.local.size());
-      const double v = r.local[m.vertex[i]];
-      ours.push_back(v);
+      ours.push_back(r.local[m.vertex[i]]);
       theirs.push_back(m.level[i]);
-      const int level = static_cast<int>(std::floor(255 * (v - *lo) / (*hi - *lo)));
-      close += std::abs(level - m.level[i]) <= 1;
     }
     EXPECT_GT(pearson(ours, theirs), 0.99);  // 0.9999 on both today
-    EXPECT_GE(static_cast<double>(close) / m.vertex.size(), c.within_one);
+    EXPECT_GE(compare_levels(m, r.local).within_one, c.within_one);
   }
 }
 
@@ -151,23 +167,12 @@ TEST(Msdm2, BimbasLargestDifferencesFromMepp2AreTwoTiesOfTheMatching) {
   std::vector<Index> faces = detail::msdm2_match(deformed, original, index, false).face;
   ASSERT_EQ(faces[71], 46u);
   ASSERT_EQ(faces[2142], 7638u);
-  auto worst_level = [&](const std::vector<double>& local, double& within_one) {
-    const auto [lo, hi] = std::minmax_element(local.begin(), local.end());
-    int worst = 0;
-    std::size_t close = 0;
-    for (std::size_t i = 0; i < m.vertex.size(); ++i) {
-      const int level = static_cast<int>(std::floor(255 * (local[m.vertex[i]] - *lo) / (*hi - *lo)));
-      worst = std::max(worst, std::abs(level - m.level[i]));
-      close += std::abs(level - m.level[i]) <= 1;
-    }
-    within_one = static_cast<double>(close) / m.vertex.size();
-    return worst;
-  };
-  double as_tpdm = 0, as_mepp2 = 0;
-  EXPECT_GE(worst_level(msdm2_reference_local(deformed, original, {}, &faces), as_tpdm), 9);  // 14 today
+  const LevelAgreement as_tpdm = compare_levels(m, msdm2_reference_local(deformed, original, {}, &faces));
+  EXPECT_GE(as_tpdm.worst, 9);  // 14 today
   faces[71] = 47, faces[2142] = 7639;  // the other triangle at each tie
-  EXPECT_LE(worst_level(msdm2_reference_local(deformed, original, {}, &faces), as_mepp2), 4);
-  EXPECT_GT(as_mepp2, as_tpdm);  // 98.5 % within one, from 97.7 %
+  const LevelAgreement as_mepp2 = compare_levels(m, msdm2_reference_local(deformed, original, {}, &faces));
+  EXPECT_LE(as_mepp2.worst, 4);
+  EXPECT_GT(as_mepp2.within_one, as_tpdm.within_one);  // 98.5 % within one, from 97.7 %
 }
 
 // Every local value equals that of a plain, slow reading of MEPP2's
