@@ -56,6 +56,7 @@ add_library(tpdm
   src/ball_walk.cpp
   src/curvature_tensor.cpp
   src/unchanged_balls.cpp
+  src/visit_order.cpp
   src/matching.cpp
   src/roughness.cpp
   src/tensor_distance.cpp

@@ -18,6 +18,7 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -138,6 +139,28 @@ Mesh with_local_noise(const Mesh& ref, const Mesh& noisy) {
   return out;
 }
 
+// The pair as a tool that writes its vertices and triangles in another order
+// would store it: both meshes with the same shuffle of each (a fixed seed).
+std::pair<Mesh, Mesh> shuffled_pair(const Mesh& ref, const Mesh& noisy) {
+  std::vector<Index> perm(ref.points.size()), to_new(ref.points.size());
+  for (std::size_t v = 0; v < perm.size(); ++v) perm[v] = static_cast<Index>(v);
+  std::mt19937_64 rng(17);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  std::vector<std::size_t> faces(ref.triangles.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = f;
+  std::shuffle(faces.begin(), faces.end(), rng);
+  std::pair<Mesh, Mesh> out;
+  for (auto [from, to] : {std::pair{&ref, &out.first}, std::pair{&noisy, &out.second}}) {
+    to->points.resize(perm.size());
+    for (std::size_t k = 0; k < perm.size(); ++k) to->points[k] = from->points[perm[k]], to_new[perm[k]] = Index(k);
+    for (std::size_t f : faces) {
+      const Triangle& t = from->triangles[f];
+      to->triangles.push_back({to_new[t[0]], to_new[t[1]], to_new[t[2]]});
+    }
+  }
+  return out;
+}
+
 // Mean ball population, from 2000 vertices spread over the mesh.
 double mean_ball(const Mesh& m, double ratio) {
   const Adjacency adj = build_adjacency(m);
@@ -248,7 +271,8 @@ int main(int argc, char** argv) {
               "curv_d", "rough", "match", "dist", "comp", "map", "compare", "total", "Mvert/s", "peak_MB");
   for (std::size_t n : sizes_arg.empty() ? std::vector<std::size_t>{} : parse_sizes(sizes_arg)) {
     const std::string ref_path = dir + "/ref.ply", dist_path = dir + "/dist.ply", retri_path = dir + "/retri.ply",
-                      local_path = dir + "/local.ply";
+                      local_path = dir + "/local.ply", sref_path = dir + "/shuffled_ref.ply",
+                      sdist_path = dir + "/shuffled_dist.ply";
     json size = {{"requested", n}};
     {
       const Mesh ref = bench::bumpy_torus_of_size(n);
@@ -256,6 +280,11 @@ int main(int argc, char** argv) {
       const Mesh noisy_copy = with_noise(ref);
       write_mesh(noisy_copy, dist_path);
       write_mesh(with_local_noise(ref, noisy_copy), local_path);
+      {
+        const auto [sref, sdist] = shuffled_pair(ref, noisy_copy);
+        write_mesh(sref, sref_path);
+        write_mesh(sdist, sdist_path);
+      }
       write_mesh(bench::bumpy_torus_of_size(n, 1.1, 0.37), retri_path);
       if (n <= 1000000) {
         write_mesh(ref, dir + "/ref.obj");
@@ -267,10 +296,12 @@ int main(int argc, char** argv) {
     json noisy = in_child(ref_path, dist_path, dir + "/map.ply");
     json retri = n <= retri_max ? in_child(ref_path, retri_path, dir + "/map.ply") : json{{"skipped", true}};
     json local = in_child(ref_path, local_path, dir + "/map.ply");
+    json shuffled = in_child(sref_path, sdist_path, dir + "/map.ply");
     size["noise"] = noisy;
     size["retriangulated"] = retri;
     size["local_noise"] = local;
-    for (const json* j : {&noisy, &retri, &local}) {
+    size["shuffled"] = shuffled;
+    for (const json* j : {&noisy, &retri, &local, &shuffled}) {
       if (j->contains("skipped")) continue;
       if (j->contains("error")) {
         std::printf("%9zu error: %s\n", n, (*j)["error"].get<std::string>().c_str());
@@ -285,7 +316,10 @@ int main(int argc, char** argv) {
                   s["roughness"].get<double>(), s["matching"].get<double>(), s["distance"].get<double>(),
                   s["components"].get<double>(), (*j)["write_map"].get<double>(), (*j)["compare"].get<double>(), total,
                   (*j)["vertices"].get<double>() / total / 1e6, (*j)["peak_memory_mb"].get<double>(),
-                  j == &noisy ? "noise" : j == &retri ? "re-triangulated" : "noise in a region");
+                  j == &noisy     ? "noise"
+                  : j == &retri   ? "re-triangulated"
+                  : j == &local   ? "noise in a region"
+                                  : "noise, vertices and triangles in shuffled order");
     }
     if (size.contains("read_obj"))
       std::printf("%9s ascii read: OBJ %.3f s, OFF %.3f s; binary PLY write %.3f s\n", "",

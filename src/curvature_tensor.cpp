@@ -11,6 +11,7 @@
 #include "scaling.hpp"
 #include "tpdm/error.hpp"
 #include "unchanged_balls.hpp"
+#include "visit_order.hpp"
 
 namespace tpdm {
 
@@ -149,12 +150,21 @@ Principal principal_curvatures(const Mat3& tensor, const Vec3& normal) {
 
 namespace {
 
+// A field's entries moved: out[k] = in[order[k]] (to_new) or out[order[k]] = in[k].
+CurvatureField permuted(const CurvatureField& in, std::span<const Index> order, bool to_new) {
+  auto move = [&](const auto& a) {
+    return to_new ? detail::in_new_order(std::span(a), order) : detail::in_input_order(a, order);
+  };
+  return {move(in.kmin), move(in.kmax), move(in.dmin), move(in.dmax), move(in.ball_size)};
+}
+
 // Every vertex's curvatures, or known's where unchanged[v] (when given).
 CurvatureField field_of(const Mesh& mesh, const Adjacency& adj, double radius, const CurvatureOptions& options,
-                        const CurvatureField* known, std::span<const std::uint8_t> unchanged) {
+                        const CurvatureField* known, std::span<const std::uint8_t> unchanged,
+                        bool renumber = true) {
   // Far from unit size: on a copy scaled by 2^-k (exact), curvatures scaled back.
   if (const int k = detail::normalising_exponent(mesh); k != 0) {
-    CurvatureField f = field_of(detail::scaled(mesh, k), adj, std::ldexp(radius, -k), options, nullptr, {});
+    CurvatureField f = field_of(detail::scaled(mesh, k), adj, std::ldexp(radius, -k), options, nullptr, {}, renumber);
     for (double& x : f.kmin) x = std::ldexp(x, -k);
     for (double& x : f.kmax) x = std::ldexp(x, -k);
     return f;
@@ -163,6 +173,15 @@ CurvatureField field_of(const Mesh& mesh, const Adjacency& adj, double radius, c
   if (nv >= (std::size_t{1} << 31)) throw Error(ErrorCode::bad_input, "meshes of 2^31 vertices or more are not supported");
   const bool reuse = known && unchanged.size() == nv && known->size() == nv;
   if (reuse && std::all_of(unchanged.begin(), unchanged.end(), [](std::uint8_t u) { return u != 0; })) return *known;
+  // Vertices listed in no local order: the walks on a renumbered copy (visit_order.hpp).
+  if (renumber && !detail::order_is_local(adj)) {
+    const detail::Renumbered r = detail::renumbered(mesh, detail::breadth_first_order(adj));
+    CurvatureField k;
+    std::vector<std::uint8_t> u;
+    if (reuse) k = permuted(*known, r.order, true), u = detail::in_new_order(unchanged, r.order);
+    const CurvatureField f = field_of(r.mesh, r.adjacency, radius, options, reuse ? &k : nullptr, u, false);
+    return permuted(f, r.order, false);
+  }
   const BallData data = ball_data(mesh, adj);
   CurvatureField field;
   field.kmin.assign(nv, 0.0);

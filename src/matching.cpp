@@ -9,6 +9,7 @@
 #include <string>
 
 #include "closest_point.hpp"
+#include "visit_order.hpp"
 #include "tpdm/error.hpp"
 
 namespace tpdm {
@@ -261,14 +262,19 @@ void SurfaceIndex::triangles_near(const Vec3& p, double radius, std::vector<Inde
 
 namespace {
 
+// Below this many points, all of them and the index stay in the caches in any order.
+constexpr std::size_t kSpaceOrderMin = 1 << 16;
+
 // closest(k) for every active point k, in parallel; kNotProjected for the others.
 template <class Closest>
 SurfacePoints project_each(std::span<const Vec3> points, std::span<const std::uint8_t> active, Closest closest) {
   SurfacePoints out(points.size());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(points.size());
+  // In space order (visit_order.hpp): each query answers alone, so only the time changes.
+  const std::vector<Index> order = points.size() >= kSpaceOrderMin ? detail::morton_order(points) : std::vector<Index>{};
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
+    const std::size_t k = order.empty() ? static_cast<std::size_t>(i) : order[i];
     out[k] = !active.empty() && !active[k] ? kNotProjected : closest(k);
   }
   return out;

@@ -8,6 +8,7 @@
 #include "angle.hpp"
 #include "clones.hpp"
 #include "msdm2_stages.hpp"
+#include "visit_order.hpp"
 
 namespace tpdm::detail {
 
@@ -105,7 +106,10 @@ TPDM_CLONES void msdm2_mean_of_largest_two(const double* const* t, std::size_t n
   }
 }
 
-std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacency& adj, std::span<const double> radii,
+namespace {
+
+// msdm2_curvature in the mesh's own order.
+std::vector<std::vector<double>> curvature_walks(const Mesh& mesh, const Adjacency& adj, std::span<const double> radii,
                                                  double unit, const std::vector<std::vector<double>>* known,
                                                  std::span<const std::uint8_t> unchanged) {
   const std::size_t n = mesh.points.size(), ne = adj.edge_count(), scales = radii.size();
@@ -222,6 +226,26 @@ std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacen
     }
     batch->flush();
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacency& adj, std::span<const double> radii,
+                                                 double unit, const std::vector<std::vector<double>>* known,
+                                                 std::span<const std::uint8_t> unchanged) {
+  if (order_is_local(adj)) return curvature_walks(mesh, adj, radii, unit, known, unchanged);
+  // Vertices listed in no local order: the walk on a renumbered copy (visit_order.hpp).
+  const bool reuse = known && known->size() == radii.size() && unchanged.size() == mesh.points.size();
+  const Renumbered r = renumbered(mesh, breadth_first_order(adj));
+  std::vector<std::vector<double>> k;
+  std::vector<std::uint8_t> u;
+  if (reuse) {
+    for (const auto& x : *known) k.push_back(in_new_order(std::span(x), r.order));
+    u = in_new_order(unchanged, r.order);
+  }
+  std::vector<std::vector<double>> out = curvature_walks(r.mesh, r.adjacency, radii, unit, reuse ? &k : nullptr, u);
+  for (auto& x : out) x = in_input_order(x, r.order);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "clones.hpp"
 #include "exp_negative.hpp"
 #include "msdm2_stages.hpp"
+#include "visit_order.hpp"
 
 namespace tpdm::detail {
 
@@ -255,11 +256,10 @@ TPDM_CLONES Moments weighted_moments(const double* w1, const double* w2, const d
   return r;
 }
 
-}  // namespace
-
-void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const std::uint8_t> used,
-                      std::span<const double> values, const Msdm2Match& match, std::span<const double> radii,
-                      double structure_weight, std::vector<double>& local) {
+// msdm2_add_scales in the mesh's own order.
+void add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const std::uint8_t> used,
+                std::span<const double> values, const Msdm2Match& match, std::span<const double> radii,
+                double structure_weight, std::vector<double>& local) {
   const std::size_t n = mesh.points.size();
   const std::size_t scales = radii.size(), stride = 2 * scales;
   const double* val = values.data();
@@ -319,6 +319,25 @@ void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const st
       local[c] += score;
     }
   }
+}
+
+}  // namespace
+
+void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const std::uint8_t> used,
+                      std::span<const double> values, const Msdm2Match& match, std::span<const double> radii,
+                      double structure_weight, std::vector<double>& local) {
+  if (order_is_local(adj)) return add_scales(mesh, adj, used, values, match, radii, structure_weight, local);
+  // Vertices listed in no local order: the walk on a renumbered copy (visit_order.hpp).
+  const std::size_t n = mesh.points.size(), stride = 2 * radii.size();
+  const Renumbered r = renumbered(mesh, breadth_first_order(adj));
+  std::vector<double> v(values.size());
+  for (std::size_t k = 0; k < n; ++k)
+    std::copy_n(values.data() + std::size_t(r.order[k]) * stride, stride, v.data() + k * stride);
+  Msdm2Match m;
+  m.nearest = in_new_order(std::span(match.nearest), r.order);
+  std::vector<double> out(n, 0.0);
+  add_scales(r.mesh, r.adjacency, in_new_order(used, r.order), v, m, radii, structure_weight, out);
+  for (std::size_t k = 0; k < n; ++k) local[r.order[k]] += out[k];
 }
 
 }  // namespace tpdm::detail

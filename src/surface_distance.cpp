@@ -10,6 +10,7 @@
 #include "tpdm/error.hpp"
 #include "clones.hpp"
 #include "closest_point.hpp"
+#include "visit_order.hpp"
 #include "counter_random.hpp"
 #include "pair_structures.hpp"
 #include "scaling.hpp"
@@ -210,10 +211,18 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
   const std::size_t nvc = vertices_alone ? (nv + vertex_chunk - 1) / vertex_chunk : 0;
   const std::size_t nfc = k ? (nf + face_chunk - 1) / face_chunk : 0;
   std::vector<Partial> partial(nvc + nfc);
+  // A file's order that is not local (visit_order.hpp): the vertices, and
+  // the triangles, visited in space order instead (each sample's distance
+  // is its own; only the partial sums' grouping changes).
+  const std::vector<Index> vertex_order =
+      nvc > 0 && !detail::corner_order_is_local(a) ? detail::morton_order(a.points) : std::vector<Index>{};
+  const std::vector<Index> face_order =
+      nfc > 0 && !detail::triangle_order_is_local(a) ? detail::triangle_space_order(a) : std::vector<Index>{};
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t c = 0; c < nvc; ++c) {
     Partial& p = partial[c];
-    for (std::size_t v = c * vertex_chunk; v < std::min(nv, (c + 1) * vertex_chunk); ++v) {
+    for (std::size_t i = c * vertex_chunk; i < std::min(nv, (c + 1) * vertex_chunk); ++i) {
+      const std::size_t v = vertex_order.empty() ? i : vertex_order[i];
       if (!used[v]) continue;
       const double bound = shared ? (a.points[v] - b.points[v]).norm() * (1 + 1e-9) : INFINITY;
       SurfacePoint sp = ib.closest(a.points[v], bound);
@@ -248,13 +257,16 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
       Partial& p = partial[nvc + c];
       const std::size_t end = std::min(nf, (c + 1) * face_chunk);
       Index last_found = kNoFace;  // by the last sample searched alone
+      auto face_at = [&](std::size_t i) { return face_order.empty() ? i : std::size_t(face_order[i]); };
       for (std::size_t first = c * face_chunk, last; first < end; first = last) {
         // This triangle and the next when they share an edge (a quad, in most
         // meshes' order): their samples, each bounded, and their reach.
-        last = first + (first + 1 < end && shares_edge(a.triangles[first], a.triangles[first + 1]) ? 2 : 1);
+        last = first +
+               (first + 1 < end && shares_edge(a.triangles[face_at(first)], a.triangles[face_at(first + 1)]) ? 2 : 1);
         std::size_t m = 0;
         Vec3 g = Vec3::Zero();
-        for (std::size_t f = first; f < last; ++f) {
+        for (std::size_t i = first; i < last; ++i) {
+          const std::size_t f = face_at(i);
           const Triangle& t = a.triangles[f];
           const Vec3 &x = a.points[t[0]], &y = a.points[t[1]], &z = a.points[t[2]];
           const double w = face_sample_weight(x, y, z, k);

@@ -42,6 +42,7 @@ add_executable(tpdm_tests
   test_surface_distance.cpp
   test_tensor_distance.cpp
   test_validation.cpp
+  test_visit_order.cpp
 )
 target_link_libraries(tpdm_tests PRIVATE tpdm GTest::gtest_main nlohmann_json::nlohmann_json)
 # The tests of internal stages (kernels, the ball walk) include src/'s headers.

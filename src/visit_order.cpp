@@ -1,0 +1,146 @@
+// Vertex orders for the walks (visit_order.hpp).
+#include "visit_order.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace tpdm::detail {
+
+namespace {
+
+// The bits of x (< 2^21) spread to every third position.
+std::uint64_t spread(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffull;
+  x = (x | x << 16) & 0x1f0000ff0000ffull;
+  x = (x | x << 8) & 0x100f00f00f00f00full;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+
+}  // namespace
+
+std::vector<Index> morton_order(std::span<const Vec3> points) {
+  const std::size_t n = points.size();
+  int levels = 0;  // the most with 8^levels <= n / 2
+  while (levels < 10 && (std::size_t{8} << (3 * levels)) <= n / 2) ++levels;
+  const std::size_t cells = std::size_t{1} << (3 * levels);
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  bool any = false;
+  for (const Vec3& p : points)
+    if (p.allFinite()) lo = any ? lo.cwiseMin(p) : p, hi = any ? hi.cwiseMax(p) : p, any = true;
+  const double side = double(std::size_t{1} << levels);
+  Vec3 scale;
+  for (int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? side / (hi[k] - lo[k]) : 0.0;
+  std::vector<std::uint32_t> cell(n);
+  std::vector<std::size_t> start(cells + 1, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::uint64_t code = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double q = (points[v][k] - lo[k]) * scale[k];  // NaN and beyond the box: clamped
+      code |= spread(q >= 0 ? static_cast<std::uint64_t>(std::min(q, side - 1)) : 0) << k;
+    }
+    cell[v] = static_cast<std::uint32_t>(code);
+    ++start[code + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  std::vector<Index> order(n);
+  for (std::size_t v = 0; v < n; ++v) order[start[cell[v]]++] = static_cast<Index>(v);
+  return order;
+}
+
+bool order_is_local(const Adjacency& adj) {
+  const std::size_t n = adj.ring_offset.empty() ? 0 : adj.ring_offset.size() - 1;
+  std::size_t edges = 0, near = 0;
+  for (std::size_t v = 0; v < n; v += 64)
+    for (Index k = adj.ring_offset[v]; k < adj.ring_offset[v + 1]; ++k) {
+      const Index w = adj.ring_vertex[k];
+      ++edges;
+      near += (w > v ? w - v : v - w) <= kLocalGap;
+    }
+  return edges == 0 || double(near) >= kLocalShare * double(edges);
+}
+
+bool corner_order_is_local(const Mesh& mesh) {
+  std::size_t sampled = 0, near = 0;
+  auto close = [](Index a, Index b) { return (a > b ? a - b : b - a) <= kLocalGap; };
+  for (std::size_t f = 0; f < mesh.triangles.size(); f += 64) {
+    const Triangle& t = mesh.triangles[f];
+    ++sampled;
+    near += close(t[0], t[1]) || close(t[1], t[2]) || close(t[2], t[0]);
+  }
+  return sampled == 0 || double(near) >= kLocalShare * double(sampled);
+}
+
+bool triangle_order_is_local(const Mesh& mesh) {
+  std::size_t sampled = 0, near = 0;
+  for (std::size_t f = 0; f + 1 < mesh.triangles.size(); f += 64) {
+    const Triangle &t = mesh.triangles[f], &u = mesh.triangles[f + 1];
+    ++sampled;
+    bool shared = false;
+    for (Index a : t)
+      for (Index b : u) shared |= a == b;
+    near += shared;
+  }
+  return sampled == 0 || double(near) >= kLocalShare * double(sampled);
+}
+
+std::vector<Index> triangle_space_order(const Mesh& mesh) {
+  std::vector<Vec3> centroid(mesh.triangles.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t f = 0; f < centroid.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    centroid[f] = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3;
+  }
+  return morton_order(centroid);
+}
+
+std::vector<Index> breadth_first_order(const Adjacency& adj) {
+  const std::size_t n = adj.ring_offset.empty() ? 0 : adj.ring_offset.size() - 1;
+  std::vector<Index> order;
+  order.reserve(n);
+  std::vector<std::uint8_t> seen(n, 0);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (seen[s] || adj.face_offset[s] == adj.face_offset[s + 1]) continue;
+    seen[s] = 1;
+    order.push_back(static_cast<Index>(s));
+    for (std::size_t head = order.size() - 1; head < order.size(); ++head) {
+      const Index v = order[head];
+      for (Index k = adj.ring_offset[v]; k < adj.ring_offset[v + 1]; ++k) {
+        const Index w = adj.ring_vertex[k];
+        if (!seen[w]) seen[w] = 1, order.push_back(w);
+      }
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v)
+    if (!seen[v]) order.push_back(static_cast<Index>(v));
+  return order;
+}
+
+Renumbered renumbered(const Mesh& in, std::vector<Index> order) {
+  const std::size_t n = in.points.size(), nf = in.triangles.size();
+  Renumbered r;
+  std::vector<Index> to_new(n);
+  r.mesh.points.resize(n);
+  r.mesh.triangles.resize(nf);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    r.mesh.points[k] = in.points[order[k]];
+    to_new[order[k]] = static_cast<Index>(k);
+  }
+  // The triangles by their first corner in the new order (a counting sort,
+  // stable): a ball's triangles then lie together too.
+  std::vector<Index> start(n + 1, 0);
+  for (const Triangle& t : in.triangles) ++start[std::min({to_new[t[0]], to_new[t[1]], to_new[t[2]]}) + 1];
+  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  for (const Triangle& t : in.triangles) {
+    const Triangle u = {to_new[t[0]], to_new[t[1]], to_new[t[2]]};
+    r.mesh.triangles[start[std::min({u[0], u[1], u[2]})]++] = u;
+  }
+  r.adjacency = build_adjacency(r.mesh);
+  r.order = std::move(order);
+  return r;
+}
+
+}  // namespace tpdm::detail

@@ -1,0 +1,71 @@
+// Vertex orders for the per-vertex walks (eq. 1's balls, MSDM2's
+// neighbourhoods). A walk reads each vertex's neighbours; when a file lists
+// its vertices in an order unrelated to where they lie (shuffled, or sorted
+// by a coordinate), every ball's vertices are scattered over memory and the
+// walks run up to ten times slower. Such a mesh is renumbered, for the walk
+// only, in an order that depends on its connectivity alone (two meshes of the
+// same triangles get the same one); the results come back in the file's
+// order. docs/choices.md, "Vertex order".
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "tpdm/adjacency.hpp"
+#include "tpdm/mesh.hpp"
+
+namespace tpdm::detail {
+
+// Whether the vertex order is local: at least kLocalShare of the edges
+// (sampled, one vertex in 64) join vertices at most kLocalGap apart in the
+// order. A grid's rows, a breadth-first order and the orders meshing tools
+// write have about a third; a shuffle has none.
+inline constexpr double kLocalShare = 0.1;
+inline constexpr Index kLocalGap = 8;
+bool order_is_local(const Adjacency& adjacency);
+
+// The same two tests from the triangles alone (no connectivity at hand): the
+// share of sampled triangles with two corners at most kLocalGap apart, and
+// the share of triangles that share a corner with the next one.
+bool corner_order_is_local(const Mesh& mesh);
+bool triangle_order_is_local(const Mesh& mesh);
+
+// The points sorted by the cell of a Morton (Z-order) grid over their box,
+// about two points per cell, by index within a cell (one counting sort):
+// for independent queries (the matching), so that consecutive ones read
+// the same part of the other mesh.
+std::vector<Index> morton_order(std::span<const Vec3> points);
+
+// The triangles in the Morton order of their centroids (as morton_order).
+std::vector<Index> triangle_space_order(const Mesh& mesh);
+
+// Breadth first over the connectivity, each component from its vertex of
+// smallest index, each vertex's neighbours in increasing index (unreferenced
+// vertices last, in index order): order[new] = old.
+std::vector<Index> breadth_first_order(const Adjacency& adjacency);
+
+// A mesh with its vertices renumbered: points[new] = in.points[order[new]],
+// the triangles in the same order, their corners renumbered.
+struct Renumbered {
+  Mesh mesh;
+  Adjacency adjacency;
+  std::vector<Index> order;  // new -> old
+};
+Renumbered renumbered(const Mesh& mesh, std::vector<Index> order);
+
+// out[order[k]] = in[k]: per-vertex values of the renumbered mesh in the input's order.
+template <class T>
+std::vector<T> in_input_order(const std::vector<T>& in, std::span<const Index> order) {
+  std::vector<T> out(in.size());
+  for (std::size_t k = 0; k < in.size(); ++k) out[order[k]] = in[k];
+  return out;
+}
+// out[k] = in[order[k]]: per-vertex values of the input for the renumbered mesh.
+template <class T>
+std::vector<T> in_new_order(std::span<const T> in, std::span<const Index> order) {
+  std::vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = in[order[k]];
+  return out;
+}
+
+}  // namespace tpdm::detail
