@@ -333,7 +333,7 @@ void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const st
   std::vector<double> v(values.size());
   for (std::size_t k = 0; k < n; ++k)
     std::copy_n(values.data() + std::size_t(r.order[k]) * stride, stride, v.data() + k * stride);
-  Msdm2Match m;
+  Msdm2Match m;  // the walk reads the matched points alone
   m.nearest = in_new_order(std::span(match.nearest), r.order);
   std::vector<double> out(n, 0.0);
   add_scales(r.mesh, r.adjacency, in_new_order(used, r.order), v, m, radii, structure_weight, out);

@@ -10,10 +10,10 @@
 #include "tpdm/error.hpp"
 #include "clones.hpp"
 #include "closest_point.hpp"
-#include "visit_order.hpp"
 #include "counter_random.hpp"
 #include "pair_structures.hpp"
 #include "scaling.hpp"
+#include "visit_order.hpp"
 
 namespace tpdm {
 

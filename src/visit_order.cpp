@@ -23,8 +23,8 @@ std::uint64_t spread(std::uint64_t x) {
 
 std::vector<Index> morton_order(std::span<const Vec3> points) {
   const std::size_t n = points.size();
-  int levels = 0;  // the most with 8^levels <= n / 2
-  while (levels < 10 && (std::size_t{8} << (3 * levels)) <= n / 2) ++levels;
+  int levels = 0;  // the most with 8^levels <= n / 2, at most 7 (2M cells)
+  while (levels < 7 && (std::size_t{8} << (3 * levels)) <= n / 2) ++levels;
   const std::size_t cells = std::size_t{1} << (3 * levels);
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   bool any = false;
@@ -35,6 +35,7 @@ std::vector<Index> morton_order(std::span<const Vec3> points) {
   for (int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? side / (hi[k] - lo[k]) : 0.0;
   std::vector<std::uint32_t> cell(n);
   std::vector<std::size_t> start(cells + 1, 0);
+#pragma omp parallel for schedule(static)
   for (std::size_t v = 0; v < n; ++v) {
     std::uint64_t code = 0;
     for (int k = 0; k < 3; ++k) {
@@ -42,8 +43,8 @@ std::vector<Index> morton_order(std::span<const Vec3> points) {
       code |= spread(q >= 0 ? static_cast<std::uint64_t>(std::min(q, side - 1)) : 0) << k;
     }
     cell[v] = static_cast<std::uint32_t>(code);
-    ++start[code + 1];
   }
+  for (std::size_t v = 0; v < n; ++v) ++start[cell[v] + 1];
   for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
   std::vector<Index> order(n);
   for (std::size_t v = 0; v < n; ++v) order[start[cell[v]]++] = static_cast<Index>(v);

@@ -18,22 +18,23 @@ namespace tpdm::detail {
 
 // Whether the vertex order is local: at least kLocalShare of the edges
 // (sampled, one vertex in 64) join vertices at most kLocalGap apart in the
-// order. A grid's rows, a breadth-first order and the orders meshing tools
-// write have about a third; a shuffle has none.
+// order. A grid and a breadth-first order have about a third, the meshes of
+// data/ and ../shared/data/meshes 13 to 59 % (but one: 0 %), a shuffle none.
 inline constexpr double kLocalShare = 0.1;
 inline constexpr Index kLocalGap = 8;
 bool order_is_local(const Adjacency& adjacency);
 
-// The same two tests from the triangles alone (no connectivity at hand): the
-// share of sampled triangles with two corners at most kLocalGap apart, and
-// the share of triangles that share a corner with the next one.
+// Tests from the triangles alone (no connectivity at hand), at the same
+// share: of the vertex order, sampled triangles with two corners at most
+// kLocalGap apart; of the triangle order, triangles that share a corner with
+// the next one.
 bool corner_order_is_local(const Mesh& mesh);
 bool triangle_order_is_local(const Mesh& mesh);
 
 // The points sorted by the cell of a Morton (Z-order) grid over their box,
-// about two points per cell, by index within a cell (one counting sort):
-// for independent queries (the matching), so that consecutive ones read
-// the same part of the other mesh.
+// two to four points per cell (up to 2M cells), by index within a cell (one
+// counting sort): for independent queries (the matchings, the surface
+// distances), so that consecutive ones read the same part of the other mesh.
 std::vector<Index> morton_order(std::span<const Vec3> points);
 
 // The triangles in the Morton order of their centroids (as morton_order).
