@@ -96,11 +96,18 @@ TEST(VisitOrder, TheOrderDependsOnTheConnectivityAloneAndKeepsUnreferencedVertic
 }
 
 TEST(VisitOrder, CurvatureOfAShuffledMeshIsThatOfTheMeshInItsOwnOrder) {
-  // A bumpy torus and an open hemisphere (borders), vertices and triangles
-  // shuffled: every vertex's curvatures as in the file's own order, to
-  // rounding (the sums of a ball are taken in another order), its ball the
-  // same vertices; the same bits on one and two threads.
-  const Mesh meshes[] = {torus(1.0, 0.4, 120, 60, 0.0, bumps), hemisphere(1.0, 30, 80)};
+  // A bumpy torus, an open hemisphere (borders) and a sphere with a flipped
+  // triangle, a fin (non-manifold edges) and an unreferenced vertex, vertices
+  // and triangles shuffled: every vertex's curvatures as in the file's own
+  // order, to rounding (the sums of a ball are taken in another order), its
+  // ball the same vertices; the same bits on one and two threads.
+  Mesh defective = icosphere(1.0, 4);
+  std::swap(defective.triangles[0][1], defective.triangles[0][2]);
+  const Triangle t = defective.triangles[100];
+  defective.points.push_back(0.6 * (defective.points[t[0]] + defective.points[t[1]]));
+  defective.triangles.push_back({t[0], t[1], Index(defective.points.size() - 1)});
+  defective.points.push_back(Vec3(3, 3, 3));
+  const Mesh meshes[] = {torus(1.0, 0.4, 120, 60, 0.0, bumps), hemisphere(1.0, 30, 80), defective};
   for (const Mesh& m : meshes) {
     const std::vector<Index> perm = shuffle_of(m.points.size(), 9);
     const Mesh s = shuffled(m, perm, true);
@@ -108,7 +115,7 @@ TEST(VisitOrder, CurvatureOfAShuffledMeshIsThatOfTheMeshInItsOwnOrder) {
     ASSERT_FALSE(detail::order_is_local(adj));
     const double radius = 0.15;
     const CurvatureField a = curvature_tensors(m, radius);
-    ASSERT_GT(std::accumulate(a.ball_size.begin(), a.ball_size.end(), 0.0) / double(m.points.size()), 20);
+    ASSERT_GT(std::accumulate(a.ball_size.begin(), a.ball_size.end(), 0.0) / double(m.points.size()), 12);
     set_thread_count(1);
     const CurvatureField one = curvature_tensors(s, adj, radius);
     set_thread_count(2);
