@@ -59,26 +59,61 @@ BoundingBox bounding_box(const Mesh& mesh) {
   return box;
 }
 
+namespace {
+
+// Sums of the used vertices' offsets u (in [-1, 1]^3) and of their products
+// u_i u_j, each term rounded once to a multiple of 2^-62 and added as
+// integers: exact, so the same bits in any vertex order and thread count.
+struct Moments {
+  __int128 count = 0, first[3] = {0, 0, 0}, second[6] = {0, 0, 0, 0, 0, 0};  // xx yy zz xy xz yz
+  Moments& operator+=(const Moments& o) {
+    count += o.count;
+    for (int k = 0; k < 3; ++k) first[k] += o.first[k];
+    for (int k = 0; k < 6; ++k) second[k] += o.second[k];
+    return *this;
+  }
+};
+
+constexpr double kFixed = 4611686018427387904.0;  // 2^62
+
+__int128 fixed(double x) { return static_cast<__int128>(std::llround(x * kFixed)); }
+double unfixed(__int128 x) { return static_cast<double>(static_cast<long double>(x) / static_cast<long double>(kFixed)); }
+
+}  // namespace
+
 double box_diagonal(const Mesh& mesh, BoxKind kind) {
   if (kind == BoxKind::axis_aligned) return bounding_box(mesh).diagonal();
   const auto used = referenced_vertices(mesh);
-  // Mean (x, y, z) and count (w) of the used vertices, then their covariance.
-  const Eigen::Vector4d sum = ordered_sum(mesh.points.size(), Eigen::Vector4d(0, 0, 0, 0),
-                                          [&](Eigen::Vector4d& s, std::size_t v) {
-                                            if (used[v]) s += Eigen::Vector4d(mesh.points[v][0], mesh.points[v][1],
-                                                                              mesh.points[v][2], 1.0);
-                                          });
-  if (sum[3] == 0) return 0.0;
-  const Vec3 mean = sum.head<3>() / sum[3];
-  const Eigen::Matrix3d cov = ordered_sum(mesh.points.size(), Eigen::Matrix3d(Eigen::Matrix3d::Zero()),
-                                          [&](Eigen::Matrix3d& c, std::size_t v) {
-                                            if (!used[v]) return;
-                                            const Vec3 d = mesh.points[v] - mean;
-                                            c += d * d.transpose();
-                                          });
+  // The covariance of the used vertices, about the centre of their box in
+  // units of a power of two: exactly the same for any order of the vertices
+  // (a rounded sum's order would turn the axes of a symmetric shape, whose
+  // covariance has equal eigenvalues, and with them the box).
+  const Extent box = extent(mesh, used, [](const Vec3& p) { return p; });
+  if (!(box.lo[0] <= box.hi[0])) return 0.0;  // no vertex used
+  const Vec3 centre = 0.5 * box.lo + 0.5 * box.hi;
+  const double half = (0.5 * box.hi - 0.5 * box.lo).maxCoeff();
+  if (!(half > 0) || !std::isfinite(half)) return (box.hi - box.lo).norm();
+  const double unit = std::ldexp(1.0, std::ilogb(half) + 1), inv = 1 / unit;  // |p - centre| <= unit
+  const Moments m = ordered_sum(mesh.points.size(), Moments{}, [&](Moments& s, std::size_t v) {
+    if (!used[v]) return;
+    const Vec3 u = (mesh.points[v] - centre) * inv;
+    s.count += 1;
+    for (int k = 0; k < 3; ++k) s.first[k] += fixed(u[k]);
+    s.second[0] += fixed(u[0] * u[0]), s.second[1] += fixed(u[1] * u[1]), s.second[2] += fixed(u[2] * u[2]);
+    s.second[3] += fixed(u[0] * u[1]), s.second[4] += fixed(u[0] * u[2]), s.second[5] += fixed(u[1] * u[2]);
+  });
+  const double n = static_cast<double>(m.count);
+  const Vec3 mean(unfixed(m.first[0]) / n, unfixed(m.first[1]) / n, unfixed(m.first[2]) / n);
+  Eigen::Matrix3d cov;
+  cov(0, 0) = unfixed(m.second[0]) / n, cov(1, 1) = unfixed(m.second[1]) / n, cov(2, 2) = unfixed(m.second[2]) / n;
+  cov(0, 1) = cov(1, 0) = unfixed(m.second[3]) / n;
+  cov(0, 2) = cov(2, 0) = unfixed(m.second[4]) / n;
+  cov(1, 2) = cov(2, 1) = unfixed(m.second[5]) / n;
+  cov -= mean * mean.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
   const Eigen::Matrix3d axes = solver.eigenvectors();
-  const Extent e = extent(mesh, used, [&](const Vec3& p) -> Vec3 { return axes.transpose() * (p - mean); });
+  const Vec3 origin = centre + unit * mean;
+  const Extent e = extent(mesh, used, [&](const Vec3& p) -> Vec3 { return axes.transpose() * (p - origin); });
   return (e.hi - e.lo).norm();
 }
 

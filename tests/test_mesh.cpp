@@ -66,3 +66,31 @@ TEST(Mesh, DegeneracyIsScaleFree) {
   far.points = {{-1.5e308, 0, 0}, {1.5e308, 0, 0}, {0, 1e308, 0}};
   EXPECT_FALSE(is_degenerate(far, {0, 1, 2}));
 }
+
+TEST(Mesh, PrincipalBoxIsTheSameInAnyVertexOrder) {
+  // A torus and a sphere have equal eigenvalues in their covariance: axes
+  // found from a rounded sum would turn with the order of its terms, and the
+  // box with them (1.4e-4 of the diagonal on a torus of 1M vertices). The
+  // same bits in any vertex order and on one and two threads.
+  const Mesh shapes[] = {torus(1.0, 0.4, 90, 40), icosphere(1.0, 4), cylinder(1.0, 2.0, 64, 16)};
+  for (const Mesh& m : shapes) {
+    const double d = box_diagonal(m);
+    ASSERT_GT(d, 0);
+    EXPECT_NEAR(d, bounding_box(m).diagonal(), 0.05 * d);  // a box of the shape, not of anything
+    for (std::uint64_t seed : {1, 2, 3}) {
+      std::vector<Index> perm(m.points.size()), to_new(m.points.size());
+      for (std::size_t k = 0; k < perm.size(); ++k) perm[k] = static_cast<Index>(k);
+      std::shuffle(perm.begin(), perm.end(), std::mt19937_64(seed));
+      Mesh s;
+      for (std::size_t k = 0; k < perm.size(); ++k) s.points.push_back(m.points[perm[k]]), to_new[perm[k]] = Index(k);
+      for (const Triangle& t : m.triangles) s.triangles.push_back({to_new[t[0]], to_new[t[1]], to_new[t[2]]});
+      set_thread_count(1);
+      const double one = box_diagonal(s);
+      set_thread_count(2);
+      const double two = box_diagonal(s);
+      set_thread_count(0);
+      EXPECT_EQ(one, d) << seed;
+      EXPECT_EQ(two, d) << seed;
+    }
+  }
+}
