@@ -11,6 +11,7 @@
 
 #include "csv.hpp"
 #include "pair_structures.hpp"
+#include "visit_order.hpp"
 #include "tpdm/error.hpp"
 #include "tpdm/io.hpp"
 #include "tpdm/mesh.hpp"
@@ -99,8 +100,13 @@ PairTable parse_pair_table(std::string_view text, const std::string& path, const
   return t;
 }
 
-PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const PairOptions& o,
-                        const PreparedReference* prepared) {
+namespace {
+
+// compare_pair on meshes as they are; `keys`: their triangles' numbers in
+// the files (renumbered meshes; empty: their own indices).
+PairResult compare_as_given(const Mesh& reference, const Mesh& distorted, const PairOptions& o,
+                            const PreparedReference* prepared, std::span<const Index> ref_keys = {},
+                            std::span<const Index> dist_keys = {}) {
   PairResult r;
   const auto start = Clock::now();
   // The connectivity and the triangle indices, built once for the metrics
@@ -113,9 +119,12 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
   // A prepared reference's connectivity (of this very mesh, neither cleaned
   // nor scaled) serves MSDM2 and FMPD too.
   const bool adopt = tpdm && prepared && &prepared->mesh() == &reference && (msdm2 || fmpd);
+  // Renumbered meshes always: their triangles' keys (PairStructures) reach
+  // the surface samples and MSDM2's matching through them.
+  const bool keyed = !ref_keys.empty() || !dist_keys.empty();
   std::optional<detail::PairStructures> structures;
-  if (adopt || int(tpdm && index_again) + int(distances) + int(msdm2) + int(fmpd) > 1)
-    structures.emplace(reference, distorted);
+  if (keyed || adopt || int(tpdm && index_again) + int(distances) + int(msdm2) + int(fmpd) > 1)
+    structures.emplace(reference, distorted, ref_keys, dist_keys);
   detail::PairStructures* shared = structures ? &*structures : nullptr;
   if (adopt) shared->adopt(reference, prepared->adjacency);
   if (tpdm) {
@@ -133,6 +142,46 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
   return r;
 }
 
+// Per-vertex arrays of a renumbered pair's result in the files' vertex
+// orders (`ref`, `dist`: new -> old; empty: as given).
+void to_file_order(PairResult& r, std::span<const Index> ref, std::span<const Index> dist) {
+  auto back = [](std::vector<double>& a, std::span<const Index> order) {
+    if (!a.empty() && !order.empty()) a = detail::in_input_order(a, order);
+  };
+  if (r.tpdm)
+    for (std::vector<double>* a : {&r.tpdm->ltpdm, &r.tpdm->ltd, &r.tpdm->rw_gamma, &r.tpdm->rw_kappa, &r.tpdm->distance})
+      back(*a, ref);
+  if (r.msdm2) back(r.msdm2->local, dist), back(r.msdm2->local_reverse, ref);
+  if (r.fmpd) back(r.fmpd->local_reference, ref), back(r.fmpd->local_distorted, dist);
+}
+
+// A pair whose reference is renumbered (`file` as given, `ref` its copy;
+// `prepared`, may be null, of ref.mesh): the distorted mesh in its order too
+// when it can be, every metric on the copies, the per-vertex values back in
+// the files' orders.
+PairResult compare_renumbered(const Mesh& file, const detail::Renumbered& ref, const Mesh& distorted,
+                              const PairOptions& o, const PreparedReference* prepared) {
+  const std::optional<detail::Renumbered> d = detail::renumbered_like(file, ref, distorted);
+  const std::span<const Index> none;
+  PairResult r = compare_as_given(ref.mesh, d ? d->mesh : distorted, o, prepared, ref.triangle_order,
+                                  d ? std::span<const Index>(d->triangle_order) : none);
+  to_file_order(r, ref.order, d ? std::span<const Index>(d->order) : none);
+  return r;
+}
+
+}  // namespace
+
+PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const PairOptions& o,
+                        const PreparedReference* prepared) {
+  // Vertices in no local order: the metrics on renumbered copies
+  // (visit_order.hpp). A prepared reference is of the mesh as given: its
+  // stages renumber alone.
+  if (!prepared)
+    if (const std::optional<detail::Renumbered> ref = detail::renumbered_reference(reference))
+      return compare_renumbered(reference, *ref, distorted, o, nullptr);
+  return compare_as_given(reference, distorted, o, prepared);
+}
+
 std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOptions& o, const PairRun& run) {
   // Grouped by reference, in the order of each reference's first row.
   std::map<std::string, std::size_t> first;
@@ -147,6 +196,7 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
   std::vector<PairResult> out(rows.size());
   std::string current;
   std::unique_ptr<Mesh> ref;
+  std::optional<detail::Renumbered> ref_order;  // of a reference in no local order (visit_order.hpp)
   ReadReport ref_report;
   std::string ref_error;
   ErrorCode ref_code = ErrorCode::internal;
@@ -162,21 +212,25 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
       if (current != row.reference || (!ref && ref_error.empty())) {
         // The next reference: the last one's memory goes first.
         prepared.reset();
+        ref_order.reset();
         ref.reset();
         ref_error.clear();
         current = row.reference;
         try {
           ref = std::make_unique<Mesh>(read_mesh(row.reference, &ref_report, o.read));
+          ref_order = detail::renumbered_reference(*ref);
         } catch (const Error& e) {
           ref_error = e.what();
           ref_code = e.code();
         }
       }
       if (!ref_error.empty()) throw Error(ref_code, ref_error);  // every row of a bad reference says so
-      if (tpdm && !prepared) prepared = std::make_unique<const PreparedReference>(*ref, o.compare);
+      if (tpdm && !prepared)
+        prepared = std::make_unique<const PreparedReference>(ref_order ? ref_order->mesh : *ref, o.compare);
       ReadReport dist_report;
       dist = std::make_unique<Mesh>(read_mesh(row.distorted, &dist_report, o.read));
-      PairResult c = compare_pair(*ref, *dist, o, prepared.get());
+      PairResult c = ref_order ? compare_renumbered(*ref, *ref_order, *dist, o, prepared.get())
+                               : compare_pair(*ref, *dist, o, prepared.get());
       r = std::move(c);
       add_unique(r.warnings, ref_report.warnings);
       add_unique(r.warnings, dist_report.warnings);

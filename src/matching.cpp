@@ -32,6 +32,7 @@ struct SurfaceIndex::Impl {
   // The BVH's primitives: consecutive triangles that share an edge, paired
   // (half the boxes); primitive q holds triangles first[q] .. first[q + 1) - 1.
   std::vector<Index> first;
+  std::vector<Index> keys;  // ranks for ties (empty: the indices)
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -44,6 +45,7 @@ namespace {
 struct QueryState {
   const Mesh* mesh;
   const Index* first;
+  const Index* keys;  // nullptr: the indices
   Vec3 p;
   double inv_scale;  // of the BVH's frame
   double pad;        // in the BVH's frame
@@ -61,7 +63,9 @@ inline bool consider(QueryState& s, Index f) {
   const double d2 = closest_point_on_triangle(s.p, s.mesh->points[t[0]], s.mesh->points[t[1]], s.mesh->points[t[2]], bary);
   if (!(d2 <= s.best_d2)) return false;  // NaN (a degenerate triangle) never wins
   const bool has = t[0] == s.prefer || t[1] == s.prefer || t[2] == s.prefer;
-  if (d2 < s.best_d2 || has > s.best_has || (has == s.best_has && f < s.best.face)) {
+  if (d2 < s.best_d2 || has > s.best_has ||
+      (has == s.best_has && (s.best.face == std::numeric_limits<Index>::max() ||
+                             (s.keys ? s.keys[f] < s.keys[s.best.face] : f < s.best.face)))) {
     s.best_d2 = d2;
     s.best.face = f;
     s.best.bary = bary;
@@ -107,8 +111,11 @@ void check_device(RTCDevice device, const char* what) {
 
 }  // namespace
 
-SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
+SurfaceIndex::SurfaceIndex(const Mesh& mesh, std::span<const Index> tie_keys) : impl_(std::make_unique<Impl>()) {
   impl_->mesh = &mesh;
+  if (!tie_keys.empty() && tie_keys.size() != mesh.triangles.size())
+    throw Error(ErrorCode::internal, "surface index: tie keys do not match the triangles");
+  impl_->keys.assign(tie_keys.begin(), tie_keys.end());
   const std::string config = "threads=" + std::to_string(std::max(1, omp_get_max_threads()));
   impl_->device = rtcNewDevice(config.c_str());
   if (!impl_->device) throw Error(ErrorCode::internal, "cannot create an Embree device");
@@ -197,6 +204,7 @@ double SurfaceIndex::search(const Vec3& p, double max_distance, Index prefer, Su
   s.best_has = false;
   s.mesh = impl_->mesh;
   s.first = impl_->first.data();
+  s.keys = impl_->keys.empty() ? nullptr : impl_->keys.data();
   s.p = p;
   s.inv_scale = impl_->inv_scale;
   const Vec3 q = (p - impl_->origin) * impl_->inv_scale;  // in the BVH's frame

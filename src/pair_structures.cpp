@@ -3,8 +3,9 @@
 
 namespace tpdm::detail {
 
-PairStructures::PairStructures(const Mesh& a, const Mesh& b)
-    : sides_{Side{&a, nullptr, nullptr}, Side{&b, nullptr, nullptr}}, same_triangles_(same_connectivity(a, b)) {}
+PairStructures::PairStructures(const Mesh& a, const Mesh& b, std::span<const Index> keys_a, std::span<const Index> keys_b)
+    : sides_{Side{&a, nullptr, nullptr, keys_a}, Side{&b, nullptr, nullptr, keys_b}},
+      same_triangles_(same_connectivity(a, b)) {}
 
 PairStructures::Side* PairStructures::side(const Mesh& m) {
   for (Side& s : sides_)
@@ -35,8 +36,13 @@ void PairStructures::adopt(const Mesh& m, const Adjacency& adjacency) {
 const SurfaceIndex* PairStructures::index(const Mesh& m) {
   Side* s = side(m);
   if (!s) return nullptr;
-  if (!s->index) s->index = std::make_unique<const SurfaceIndex>(m);
+  if (!s->index) s->index = std::make_unique<const SurfaceIndex>(m, s->keys);
   return s->index.get();
+}
+
+std::span<const Index> PairStructures::triangle_keys(const Mesh& m) {
+  const Side* s = side(m);
+  return s ? s->keys : std::span<const Index>{};
 }
 
 }  // namespace tpdm::detail

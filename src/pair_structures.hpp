@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 
 #include "tpdm/adjacency.hpp"
 #include "tpdm/fmpd.hpp"
@@ -20,7 +21,10 @@ namespace tpdm::detail {
 
 class PairStructures {
  public:
-  PairStructures(const Mesh& a, const Mesh& b);
+  // `keys_a`, `keys_b` (empty: the triangles' indices): the triangles'
+  // numbers in the files of renumbered meshes (Renumbered::triangle_order),
+  // which the surface samples and the indices' ties follow.
+  PairStructures(const Mesh& a, const Mesh& b, std::span<const Index> keys_a = {}, std::span<const Index> keys_b = {});
   PairStructures(const PairStructures&) = delete;
   PairStructures& operator=(const PairStructures&) = delete;
   bool holds(const Mesh& m) const { return sides_[0].mesh == &m || sides_[1].mesh == &m; }
@@ -31,12 +35,14 @@ class PairStructures {
   // building it again: it must be build_adjacency(m) and outlive this.
   void adopt(const Mesh& m, const Adjacency& adjacency);
   const SurfaceIndex* index(const Mesh& m);
+  std::span<const Index> triangle_keys(const Mesh& m);  // empty when none, or m is neither mesh
 
  private:
   struct Side {
     const Mesh* mesh;
     std::shared_ptr<const Adjacency> adjacency;
     std::unique_ptr<const SurfaceIndex> index;
+    std::span<const Index> keys;
   };
   Side* side(const Mesh& m);
   Side sides_[2];

@@ -195,7 +195,7 @@ class PrismBounds {
 // distance to a triangle of b, and the range holds every triangle within any
 // of the triangle's bounds.
 OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib, const SamplingOptions& o,
-                           bool shared) {
+                           bool shared, std::span<const Index> keys) {
   const std::size_t nv = a.points.size(), nf = a.triangles.size(), k = static_cast<std::size_t>(o.samples_per_face);
   const std::vector<std::uint8_t> used = referenced_vertices(a);
   const std::vector<double> vertex_area = k == 0 ? vertex_areas(a) : std::vector<double>{};  // k > 0: they weigh 0
@@ -272,7 +272,8 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
           const double w = face_sample_weight(x, y, z, k);
           const std::size_t from = m;
           for (std::size_t j = 0; j < k; ++j, ++m)  // sample_surface's points
-            points[m] = face_sample(seed, f, k, j, x, y, z), weight[m] = w, owner[m] = static_cast<Index>(f);
+            points[m] = face_sample(seed, keys.empty() ? f : keys[f], k, j, x, y, z), weight[m] = w,
+            owner[m] = static_cast<Index>(f);
           if (!vertices_alone)
             for (Index v : t)
               if (vertex_face[v] == f)  // the vertex's first triangle
@@ -354,16 +355,23 @@ SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const SamplingOpt
 
 namespace detail {
 
-SurfaceDistance surface_distance(const Mesh& a_in, const Mesh& b_in, const SamplingOptions& o,
-                                 PairStructures* structures) {
+namespace {
+
+// surface_distance with the triangles' sample keys (triangle_keys).
+SurfaceDistance keyed_distance(const Mesh& a_in, const Mesh& b_in, const SamplingOptions& o,
+                               PairStructures* structures, std::span<const Index> keys_a,
+                               std::span<const Index> keys_b) {
   if (o.samples_per_face < 0) throw Error(ErrorCode::usage, "invalid option: samples per face must be >= 0");
   Mesh ca, cb;
   const Mesh& a = surface_of(a_in, ca);
   const Mesh& b = surface_of(b_in, cb);
+  // Keys are of the triangles as given; a mesh that loses its degenerate ones is not given keys.
+  if ((!keys_a.empty() && keys_a.size() != a.triangles.size()) || (!keys_b.empty() && keys_b.size() != b.triangles.size()))
+    throw Error(ErrorCode::internal, "surface distance: sample keys do not match the triangles");
   // Far from unit size: on copies scaled by 2^-k (exact), lengths scaled back.
   if (const int k = detail::normalising_exponent(a); k != 0) {
     detail::check_relative_size(b, k);
-    SurfaceDistance r = surface_distance(scaled(a, k), scaled(b, k), o, nullptr);
+    SurfaceDistance r = keyed_distance(scaled(a, k), scaled(b, k), o, nullptr, keys_a, keys_b);
     for (OneSidedDistance* d : {&r.ab, &r.ba}) {
       d->hausdorff = std::ldexp(d->hausdorff, k);
       d->rms = std::ldexp(d->rms, k);
@@ -377,19 +385,26 @@ SurfaceDistance surface_distance(const Mesh& a_in, const Mesh& b_in, const Sampl
   const bool same = same_connectivity(a, b);
   // Each index from the pair's structures, else built for its side alone
   // (one at a time: they are the largest arrays).
-  auto side = [&](const Mesh& from, const Mesh& to) {
+  auto side = [&](const Mesh& from, const Mesh& to, std::span<const Index> keys) {
     const SurfaceIndex* given = structures ? structures->index(to) : nullptr;
     std::optional<SurfaceIndex> own;
-    return one_sided(from, to, given ? *given : own.emplace(to), o, same);
+    return one_sided(from, to, given ? *given : own.emplace(to), o, same, keys);
   };
-  r.ab = side(a, b);
-  r.ba = side(b, a);
+  r.ab = side(a, b, keys_a);
+  r.ba = side(b, a, keys_b);
   r.hausdorff = std::max(r.ab.hausdorff, r.ba.hausdorff);
   const double wa = r.ab.weight, wb = r.ba.weight;
   r.rms = wa + wb > 0 ? std::sqrt((wa * r.ab.rms * r.ab.rms + wb * r.ba.rms * r.ba.rms) / (wa + wb)) : 0.0;
   r.mrms = std::max(r.ab.rms, r.ba.rms);
   r.diagonal = bounding_box(a).diagonal();
   return r;
+}
+
+}  // namespace
+
+SurfaceDistance surface_distance(const Mesh& a, const Mesh& b, const SamplingOptions& o, PairStructures* structures) {
+  return structures ? keyed_distance(a, b, o, structures, structures->triangle_keys(a), structures->triangle_keys(b))
+                    : keyed_distance(a, b, o, nullptr, {}, {});
 }
 
 }  // namespace detail

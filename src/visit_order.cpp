@@ -119,7 +119,7 @@ std::vector<Index> breadth_first_order(const Adjacency& adj) {
   return order;
 }
 
-Renumbered renumbered(const Mesh& in, std::vector<Index> order) {
+Renumbered renumbered(const Mesh& in, std::vector<Index> order, bool with_adjacency) {
   const std::size_t n = in.points.size(), nf = in.triangles.size();
   Renumbered r;
   std::vector<Index> to_new(n);
@@ -135,13 +135,37 @@ Renumbered renumbered(const Mesh& in, std::vector<Index> order) {
   std::vector<Index> start(n + 1, 0);
   for (const Triangle& t : in.triangles) ++start[std::min({to_new[t[0]], to_new[t[1]], to_new[t[2]]}) + 1];
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  for (const Triangle& t : in.triangles) {
+  r.triangle_order.resize(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Triangle& t = in.triangles[f];
     const Triangle u = {to_new[t[0]], to_new[t[1]], to_new[t[2]]};
-    r.mesh.triangles[start[std::min({u[0], u[1], u[2]})]++] = u;
+    const Index at = start[std::min({u[0], u[1], u[2]})]++;
+    r.mesh.triangles[at] = u;
+    r.triangle_order[at] = static_cast<Index>(f);
   }
-  r.adjacency = build_adjacency(r.mesh);
+  if (with_adjacency) r.adjacency = build_adjacency(r.mesh);
   r.order = std::move(order);
   return r;
+}
+
+std::optional<Renumbered> renumbered_reference(const Mesh& reference) {
+  if (corner_order_is_local(reference) || count_degenerate_triangles(reference) > 0) return std::nullopt;
+  return renumbered(reference, breadth_first_order(build_adjacency(reference)), false);
+}
+
+std::optional<Renumbered> renumbered_like(const Mesh& file, const Renumbered& reference, const Mesh& distorted) {
+  if (distorted.points.size() != reference.order.size() || count_degenerate_triangles(distorted) > 0)
+    return std::nullopt;
+  if (!same_connectivity(file, distorted)) return renumbered(distorted, reference.order, false);
+  // The same triangles: the reference's, the points permuted alone.
+  Renumbered d;
+  d.order = reference.order;
+  d.triangle_order = reference.triangle_order;
+  d.mesh.triangles = reference.mesh.triangles;
+  d.mesh.points.resize(d.order.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < d.order.size(); ++k) d.mesh.points[k] = distorted.points[d.order[k]];
+  return d;
 }
 
 }  // namespace tpdm::detail

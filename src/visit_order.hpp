@@ -8,6 +8,7 @@
 // order. docs/choices.md, "Vertex order".
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -46,13 +47,27 @@ std::vector<Index> triangle_space_order(const Mesh& mesh);
 std::vector<Index> breadth_first_order(const Adjacency& adjacency);
 
 // A mesh with its vertices renumbered: points[new] = in.points[order[new]],
-// the triangles in the same order, their corners renumbered.
+// the triangles sorted by their first corner in the new order (stable),
+// their corners renumbered.
 struct Renumbered {
   Mesh mesh;
-  Adjacency adjacency;
-  std::vector<Index> order;  // new -> old
+  Adjacency adjacency;                // of `mesh` (empty when not asked for)
+  std::vector<Index> order;           // vertices, new -> old
+  std::vector<Index> triangle_order;  // triangles, new -> old
 };
-Renumbered renumbered(const Mesh& mesh, std::vector<Index> order);
+Renumbered renumbered(const Mesh& mesh, std::vector<Index> order, bool with_adjacency = true);
+
+// The meshes of a pair renumbered once for all of its metrics
+// (compare_pair, run_pairs). The reference, breadth first, when its
+// vertices are in no local order (corner_order_is_local) and it holds no
+// degenerate triangle (the triangle keys must stay those of the metrics'
+// triangles); nullopt: as it is.
+std::optional<Renumbered> renumbered_reference(const Mesh& reference);
+// The distorted mesh in the reference's order, when it has as many vertices
+// (equal indices then still pair the meshes' vertices, and two meshes of the
+// same triangles stay so) and no degenerate triangle; nullopt: as it is.
+// `file`: the reference as given, `reference` its renumbered copy.
+std::optional<Renumbered> renumbered_like(const Mesh& file, const Renumbered& reference, const Mesh& distorted);
 
 // out[order[k]] = in[k]: per-vertex values of the renumbered mesh in the input's order.
 template <class T>

@@ -10,9 +10,12 @@
 
 #include "pairs.hpp"
 #include "surfaces.hpp"
+#include "test_helpers.hpp"
 #include "tpdm/adjacency.hpp"
+#include "tpdm/batch.hpp"
 #include "tpdm/compare.hpp"
 #include "tpdm/curvature_tensor.hpp"
+#include "tpdm/fmpd.hpp"
 #include "tpdm/io.hpp"
 #include "tpdm/msdm2.hpp"
 #include "tpdm/parallel.hpp"
@@ -222,4 +225,80 @@ TEST(VisitOrder, SurfaceDistancesOfShuffledMeshesAreThoseOfTheirSamplesSearchedA
       EXPECT_NEAR(d.ba.rms, ba.rms, 1e-12 * ba.rms) << k;
       EXPECT_EQ(d.ab.samples, ab.samples) << k;
     }
+}
+
+TEST(VisitOrder, APairInNoLocalOrderGivesTheMetricsOfItsFiles) {
+  // compare_pair, and run_pairs for each reference, renumber the meshes once
+  // for every metric: TPDM, MSDM2, FMPD, Hausdorff and RMS, and every
+  // per-vertex value, are those of each metric on the meshes as given (to
+  // rounding; the same samples, the same triangle on a tie of the matchings,
+  // which MSDM2's interpolation follows), with the distorted mesh of the same
+  // triangles, of other triangles and as many vertices, or of fewer vertices
+  // (then as it is).
+  const TempDir dir;
+  const Mesh ref0 = torus(1.0, 0.4, 120, 60, 0.0, bumps);
+  const std::vector<Index> perm = shuffle_of(ref0.points.size(), 5);
+  const Mesh same0 = shuffled(noisy(ref0, 0.004), perm, true);
+  Mesh flip0 = same0;  // other triangles, the same vertices
+  std::reverse(flip0.triangles.begin(), flip0.triangles.end());
+  for (Triangle& t : flip0.triangles) std::rotate(t.begin(), t.begin() + 1, t.end());
+  const Mesh coarse0 = torus(1.0, 0.4, 97, 47, 0.1, bumps);
+  write_mesh(shuffled(ref0, perm, true), dir.file("ref.ply"));
+  write_mesh(same0, dir.file("same.ply"));
+  write_mesh(flip0, dir.file("flip.ply"));
+  write_mesh(shuffled(coarse0, shuffle_of(coarse0.points.size(), 6), true), dir.file("coarse.ply"));
+  const Mesh ref = read_mesh(dir.file("ref.ply"));
+  ASSERT_TRUE(detail::renumbered_reference(ref).has_value());
+  ASSERT_FALSE(detail::renumbered_reference(ref0).has_value());
+  PairOptions po;
+  po.metrics = {MetricKind::tpdm, MetricKind::msdm2, MetricKind::fmpd, MetricKind::hausdorff, MetricKind::rms};
+  po.compare.details = true;
+  po.compare.radius_ratio = 0.04;
+  po.msdm2.scales = 2, po.msdm2.radius_first = 0.01, po.msdm2.radius_step = 0.005;
+  po.sampling.samples_per_face = 3;
+  const std::vector<std::string> names = {"same.ply", "flip.ply", "coarse.ply"};
+  std::vector<PairRow> rows;
+  for (const std::string& name : names) rows.push_back({dir.file("ref.ply"), dir.file(name), {}, 0});
+  PairRun run;
+  run.keep_per_vertex = true;
+  const std::vector<PairResult> batch = run_pairs(rows, po, run);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    SCOPED_TRACE(names[i]);
+    const Mesh dist = read_mesh(dir.file(names[i]));
+    const PairResult one = compare_pair(ref, dist, po);
+    set_thread_count(1);
+    const PairResult single = compare_pair(ref, dist, po);
+    set_thread_count(0);
+    EXPECT_EQ(single.tpdm->tpdm, one.tpdm->tpdm);
+    EXPECT_EQ(single.msdm2->reverse, one.msdm2->reverse);
+    EXPECT_EQ(single.distances->rms, one.distances->rms);
+    const CompareResult t = compare(ref, dist, po.compare);
+    const SurfaceDistance s = surface_distance(ref, dist, po.sampling);
+    const Msdm2Result m = msdm2(ref, dist, po.msdm2);
+    const FmpdResult f = fmpd(ref, dist, po.fmpd);
+    for (const PairResult* r : {&one, &batch[i]}) {
+      ASSERT_TRUE(r->error.empty()) << r->error;
+      EXPECT_NEAR(r->tpdm->tpdm, t.tpdm, 1e-12 * t.tpdm);
+      EXPECT_EQ(r->distances->hausdorff, s.hausdorff);
+      EXPECT_NEAR(r->distances->rms, s.rms, 1e-12 * s.rms);
+      EXPECT_EQ(r->distances->ab.samples, s.ab.samples);
+      EXPECT_NEAR(r->msdm2->msdm2, m.msdm2, 1e-12 * m.msdm2);
+      EXPECT_NEAR(r->msdm2->reverse, m.reverse, 1e-12 * m.reverse);
+      EXPECT_NEAR(r->fmpd->unclamped, f.unclamped, 1e-12 * f.unclamped);
+      ASSERT_EQ(r->tpdm->ltpdm.size(), ref.points.size());
+      for (std::size_t v = 0; v < ref.points.size(); ++v) {
+        expect_close(r->tpdm->ltpdm[v], t.ltpdm[v], 1e-10, 1e-3, "ltpdm", v);
+        expect_close(r->tpdm->rw_kappa[v], t.rw_kappa[v], 1e-10, 1e-3, "rw_kappa", v);
+        expect_close(r->tpdm->distance[v], t.distance[v], 1e-12, 1e-6, "distance", v);
+        expect_close(r->msdm2->local_reverse[v], m.local_reverse[v], 1e-10, 1e-3, "msdm2 reverse", v);
+        // sums that cancel: an absolute tolerance
+        expect_close(r->fmpd->local_reference[v], f.local_reference[v], 1e-10, 1e-2, "fmpd", v);
+      }
+      ASSERT_EQ(r->msdm2->local.size(), dist.points.size());
+      for (std::size_t v = 0; v < dist.points.size(); ++v) {
+        expect_close(r->msdm2->local[v], m.local[v], 1e-10, 1e-3, "msdm2", v);
+        expect_close(r->fmpd->local_distorted[v], f.local_distorted[v], 1e-10, 1e-2, "fmpd distorted", v);
+      }
+    }
+  }
 }

@@ -44,14 +44,17 @@ double closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, co
 // A closest-point index over the triangles of a mesh. The mesh must outlive it.
 class SurfaceIndex {
  public:
-  explicit SurfaceIndex(const Mesh& mesh);
+  // `tie_keys` (empty: the triangles' indices): each triangle's rank among
+  // triangles at the same distance (a renumbered mesh's file order).
+  explicit SurfaceIndex(const Mesh& mesh, std::span<const Index> tie_keys = {});
   ~SurfaceIndex();
   SurfaceIndex(const SurfaceIndex&) = delete;
   SurfaceIndex& operator=(const SurfaceIndex&) = delete;
 
   // Closest point to p among the triangles within max_distance (infinite:
   // all); distance stays infinite when none is. Among triangles at the same
-  // distance, one that holds vertex `prefer` wins, then the smallest index.
+  // distance, one that holds vertex `prefer` wins, then the smallest index
+  // (or tie key).
   SurfacePoint closest(const Vec3& p, double max_distance = std::numeric_limits<double>::infinity(),
                        Index prefer = kNoVertex) const;
 
