@@ -20,6 +20,7 @@
 #include "tpdm/msdm2.hpp"
 #include "tpdm/parallel.hpp"
 #include "tpdm/surface_distance.hpp"
+#include "pair_structures.hpp"
 #include "unchanged_balls.hpp"
 #include "visit_order.hpp"
 
@@ -228,8 +229,8 @@ TEST(VisitOrder, SurfaceDistancesOfShuffledMeshesAreThoseOfTheirSamplesSearchedA
 }
 
 TEST(VisitOrder, APairInNoLocalOrderGivesTheMetricsOfItsFiles) {
-  // compare_pair, and run_pairs for each reference, renumber the meshes once
-  // for every metric: TPDM, MSDM2, FMPD, Hausdorff and RMS, and every
+  // compare_pair, run_pairs for each reference, compare and msdm2 renumber
+  // the meshes once for every metric: TPDM, MSDM2, FMPD, Hausdorff, RMS, and every
   // per-vertex value, are those of each metric on the meshes as given (to
   // rounding; the same samples, the same triangle on a tie of the matchings,
   // which MSDM2's interpolation follows), with the distorted mesh of the same
@@ -272,11 +273,17 @@ TEST(VisitOrder, APairInNoLocalOrderGivesTheMetricsOfItsFiles) {
     EXPECT_EQ(single.tpdm->tpdm, one.tpdm->tpdm);
     EXPECT_EQ(single.msdm2->reverse, one.msdm2->reverse);
     EXPECT_EQ(single.distances->rms, one.distances->rms);
-    const CompareResult t = compare(ref, dist, po.compare);
+    // The meshes as given (a prepared reference and MSDM2's stages renumber alone).
+    const CompareResult t = compare(PreparedReference(ref, po.compare), dist);
     const SurfaceDistance s = surface_distance(ref, dist, po.sampling);
-    const Msdm2Result m = msdm2(ref, dist, po.msdm2);
+    const Msdm2Result m = detail::msdm2(ref, dist, po.msdm2, nullptr);
     const FmpdResult f = fmpd(ref, dist, po.fmpd);
-    for (const PairResult* r : {&one, &batch[i]}) {
+    // compare and msdm2 renumber the pair as compare_pair does.
+    PairResult direct;
+    direct.tpdm = compare(ref, dist, po.compare);
+    direct.msdm2 = msdm2(ref, dist, po.msdm2);
+    direct.distances = s, direct.fmpd = f;
+    for (const PairResult* r : {&one, &batch[i], static_cast<const PairResult*>(&direct)}) {
       ASSERT_TRUE(r->error.empty()) << r->error;
       EXPECT_NEAR(r->tpdm->tpdm, t.tpdm, 1e-12 * t.tpdm);
       EXPECT_EQ(r->distances->hausdorff, s.hausdorff);
