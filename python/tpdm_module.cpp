@@ -231,14 +231,15 @@ struct PyPrepared {
   std::shared_ptr<const PyMesh> mesh;
   PairOptions options;
   bool per_vertex = false;
-  std::unique_ptr<PreparedReference> prepared;  // with MetricKind::tpdm
+  std::unique_ptr<PairReference> reference;
 };
 
-PairResult compare_meshes(const PyMesh& ref, const PyMesh& dist, const PairOptions& o, const PreparedReference* p) {
+// `held` (may be null): ref's, made with o.
+PairResult compare_meshes(const PyMesh& ref, const PyMesh& dist, const PairOptions& o, const PairReference* held) {
   PairResult r;
   {
     py::gil_scoped_release release;
-    r = compare_pair(ref.mesh, dist.mesh, o, p);
+    r = held ? held->compare(dist.mesh) : compare_pair(ref.mesh, dist.mesh, o);
   }
   r.reference = {ref.file, ref.mesh.vertex_count(), ref.mesh.triangle_count()};
   r.distorted = {dist.file, dist.mesh.vertex_count(), dist.mesh.triangle_count()};
@@ -258,7 +259,7 @@ struct FileReference {
   PairOptions options;
   ReadReport report;
   std::unique_ptr<Mesh> mesh;
-  std::unique_ptr<PreparedReference> prepared;
+  std::unique_ptr<PairReference> reference;  // of mesh
   std::string error;  // reading or preparing failed: every row of it says so
   ErrorCode code = ErrorCode::internal;
 };
@@ -387,15 +388,15 @@ PYBIND11_MODULE(_tpdm, m) {
              auto p = std::make_unique<PyPrepared>();
              p->mesh = ref;
              p->options = options_from(kw, p->per_vertex);
-             if (wants(p->options.metrics, MetricKind::tpdm)) {
+             {
                py::gil_scoped_release release;
-               p->prepared = std::make_unique<PreparedReference>(ref->mesh, p->options.compare);
+               p->reference = std::make_unique<PairReference>(ref->mesh, p->options);
              }
              return p;
            }),
            py::arg("reference"), py::arg("options"))
       .def("compare", [](const PyPrepared& p, const std::shared_ptr<const PyMesh>& dist) {
-        return record_of(compare_meshes(*p.mesh, *dist, p.options, p.prepared.get()), p.options, p.per_vertex);
+        return record_of(compare_meshes(*p.mesh, *dist, p.options, p.reference.get()), p.options, p.per_vertex);
       });
 
   m.def(
@@ -511,8 +512,7 @@ PYBIND11_MODULE(_tpdm, m) {
              py::gil_scoped_release release;
              try {
                f->mesh = std::make_unique<Mesh>(read_mesh(path, &f->report, f->options.read));
-               if (wants(f->options.metrics, MetricKind::tpdm))
-                 f->prepared = std::make_unique<PreparedReference>(*f->mesh, f->options.compare);
+               f->reference = std::make_unique<PairReference>(*f->mesh, f->options);
              } catch (const Error& e) {
                f->error = e.what();
                f->code = e.code();
@@ -533,7 +533,7 @@ PYBIND11_MODULE(_tpdm, m) {
             if (!f.error.empty()) throw Error(f.code, f.error);
             ReadReport report;
             const Mesh dist = read_mesh(distorted, &report, f.options.read);
-            r = compare_pair(*f.mesh, dist, f.options, f.prepared.get());
+            r = f.reference->compare(dist);
             r.reference = {f.path, f.mesh->vertex_count(), f.mesh->triangle_count()};
             r.distorted = {distorted, dist.vertex_count(), dist.triangle_count()};
           } catch (const Error& e) {

@@ -182,6 +182,32 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
   return compare_as_given(reference, distorted, o, prepared);
 }
 
+struct PairReference::Impl {
+  const Mesh* mesh;
+  PairOptions options;
+  std::optional<detail::Renumbered> renumbered;  // of a mesh in no local order
+  std::unique_ptr<const PreparedReference> prepared;  // with MetricKind::tpdm
+};
+
+PairReference::PairReference(const Mesh& mesh, const PairOptions& options) : impl_(std::make_unique<Impl>()) {
+  impl_->mesh = &mesh;
+  impl_->options = options;
+  impl_->renumbered = detail::renumbered_reference(mesh);
+  if (wants(options.metrics, MetricKind::tpdm))
+    impl_->prepared =
+        std::make_unique<const PreparedReference>(impl_->renumbered ? impl_->renumbered->mesh : mesh, options.compare);
+}
+
+PairReference::~PairReference() = default;
+
+const Mesh& PairReference::mesh() const { return *impl_->mesh; }
+
+PairResult PairReference::compare(const Mesh& distorted) const {
+  const Impl& i = *impl_;
+  return i.renumbered ? compare_renumbered(*i.mesh, *i.renumbered, distorted, i.options, i.prepared.get())
+                      : compare_pair(*i.mesh, distorted, i.options, i.prepared.get());
+}
+
 std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOptions& o, const PairRun& run) {
   // Grouped by reference, in the order of each reference's first row.
   std::map<std::string, std::size_t> first;
@@ -192,15 +218,13 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
   std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
     return first[rows[x].reference] < first[rows[y].reference];
   });
-  const bool tpdm = wants(o.metrics, MetricKind::tpdm);
   std::vector<PairResult> out(rows.size());
   std::string current;
   std::unique_ptr<Mesh> ref;
-  std::optional<detail::Renumbered> ref_order;  // of a reference in no local order (visit_order.hpp)
   ReadReport ref_report;
   std::string ref_error;
   ErrorCode ref_code = ErrorCode::internal;
-  std::unique_ptr<const PreparedReference> prepared;
+  std::unique_ptr<const PairReference> held;  // of ref, made at its first row
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t i = order[k];
     const PairRow& row = rows[i];
@@ -211,26 +235,22 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
     try {
       if (current != row.reference || (!ref && ref_error.empty())) {
         // The next reference: the last one's memory goes first.
-        prepared.reset();
-        ref_order.reset();
+        held.reset();
         ref.reset();
         ref_error.clear();
         current = row.reference;
         try {
           ref = std::make_unique<Mesh>(read_mesh(row.reference, &ref_report, o.read));
-          ref_order = detail::renumbered_reference(*ref);
         } catch (const Error& e) {
           ref_error = e.what();
           ref_code = e.code();
         }
       }
       if (!ref_error.empty()) throw Error(ref_code, ref_error);  // every row of a bad reference says so
-      if (tpdm && !prepared)
-        prepared = std::make_unique<const PreparedReference>(ref_order ? ref_order->mesh : *ref, o.compare);
+      if (!held) held = std::make_unique<const PairReference>(*ref, o);
       ReadReport dist_report;
       dist = std::make_unique<Mesh>(read_mesh(row.distorted, &dist_report, o.read));
-      PairResult c = ref_order ? compare_renumbered(*ref, *ref_order, *dist, o, prepared.get())
-                               : compare_pair(*ref, *dist, o, prepared.get());
+      PairResult c = held->compare(*dist);
       r = std::move(c);
       add_unique(r.warnings, ref_report.warnings);
       add_unique(r.warnings, dist_report.warnings);

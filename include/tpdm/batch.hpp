@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -77,6 +78,28 @@ struct PairResult {
 // with options.compare. Errors are thrown, not caught.
 PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const PairOptions& options,
                         const PreparedReference* prepared = nullptr);
+
+// A reference held for many pairs (run_pairs' each reference, the Python
+// module's PreparedReference and file references): TPDM's side prepared once
+// (PreparedReference, with MetricKind::tpdm), on a renumbered copy when the
+// mesh's vertices lie in no local order (docs/choices.md, "Vertex order").
+// compare(d) gives compare_pair(mesh, d, options)'s numbers (the same bits
+// where the mesh is in a local order, else to rounding). It refers to `mesh`,
+// which must outlive it. Errors (an empty mesh) are thrown.
+class PairReference {
+ public:
+  PairReference(const Mesh& mesh, const PairOptions& options);
+  ~PairReference();
+  PairReference(const PairReference&) = delete;
+  PairReference& operator=(const PairReference&) = delete;
+  const Mesh& mesh() const;
+  // One pair, against `distorted`; errors are thrown, not caught.
+  PairResult compare(const Mesh& distorted) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 struct PairRun {
   // Rows to leave out (an earlier run did them); may be empty.

@@ -247,3 +247,31 @@ def test_msdm2_and_fmpd_are_the_commands_with_their_maps():
         tpdm.compare(str(BIMBA), str(deformed), metrics="fmpd", fmpd_exponent=0.0)
     with pytest.raises(TypeError, match="msdm2_scales"):
         tpdm.compare(str(BIMBA), str(deformed), metrics="msdm2", msdm2_scale=2)
+
+
+def test_a_mesh_in_no_local_vertex_order_gives_the_numbers_and_maps_of_its_own_order(noisy_files):
+    # Vertices shuffled (the same shuffle for both meshes, the triangles in their order): the library
+    # renumbers the pair for its walks; every metric is that of the pair in its order to rounding, and
+    # every map comes back in the shuffled order, from compare and from a prepared reference.
+    ref, noisy = noisy_files
+    V, F = tpdm.read_mesh(ref)
+    W, G = tpdm.read_mesh(noisy[1])
+    perm = np.random.default_rng(4).permutation(len(V))  # new -> old
+    new = np.empty_like(perm)
+    new[perm] = np.arange(len(V))
+    shuffled_ref, shuffled_dist = (V[perm], new[F]), (W[perm], new[G])
+    metrics = ("tpdm", "msdm2", "fmpd", "hausdorff", "rms")
+    a = tpdm.compare((V, F), (W, G), metrics=metrics)
+    b = tpdm.compare(shuffled_ref, shuffled_dist, metrics=metrics)
+    c = tpdm.PreparedReference(shuffled_ref, metrics=metrics).compare(shuffled_dist)
+    for r in (b, c):
+        assert r.tpdm == pytest.approx(a.tpdm, rel=1e-12)
+        assert r.msdm2 == pytest.approx(a.msdm2, rel=1e-12)
+        assert r.msdm2_reverse == pytest.approx(a.msdm2_reverse, rel=1e-12)
+        assert r.fmpd_unclamped == pytest.approx(a.fmpd_unclamped, rel=1e-12)
+        assert r.distances["hausdorff"] == a.distances["hausdorff"]
+        assert r.distances["rms"] == pytest.approx(a.distances["rms"], rel=1e-12)
+        np.testing.assert_allclose(r.ltpdm, a.ltpdm[perm], rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(r.msdm2_local, a.msdm2_local[perm], rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(r.msdm2_local_reverse, a.msdm2_local_reverse[perm], rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(r.roughness_reference, a.roughness_reference[perm], rtol=1e-9, atol=1e-12)
