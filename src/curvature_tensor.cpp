@@ -174,7 +174,7 @@ CurvatureField field_of(const Mesh& mesh, const Adjacency& adj, double radius, c
   const bool reuse = known && unchanged.size() == nv && known->size() == nv;
   if (reuse && std::all_of(unchanged.begin(), unchanged.end(), [](std::uint8_t u) { return u != 0; })) return *known;
   // Vertices listed in no local order: the walks on a renumbered copy (visit_order.hpp).
-  if (renumber && !detail::order_is_local(adj)) {
+  if (renumber && !detail::vertex_order_is_local(mesh)) {
     const detail::Renumbered r = detail::renumbered(mesh, detail::breadth_first_order(adj));
     CurvatureField k;
     std::vector<std::uint8_t> u;

@@ -234,7 +234,7 @@ std::vector<std::vector<double>> curvature_walks(const Mesh& mesh, const Adjacen
 std::vector<std::vector<double>> msdm2_curvature(const Mesh& mesh, const Adjacency& adj, std::span<const double> radii,
                                                  double unit, const std::vector<std::vector<double>>* known,
                                                  std::span<const std::uint8_t> unchanged) {
-  if (order_is_local(adj)) return curvature_walks(mesh, adj, radii, unit, known, unchanged);
+  if (vertex_order_is_local(mesh)) return curvature_walks(mesh, adj, radii, unit, known, unchanged);
   // Vertices listed in no local order: the walk on a renumbered copy (visit_order.hpp).
   const bool reuse = known && known->size() == radii.size() && unchanged.size() == mesh.points.size();
   const Renumbered r = renumbered(mesh, breadth_first_order(adj));

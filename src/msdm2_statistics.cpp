@@ -326,7 +326,7 @@ void add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const std::uin
 void msdm2_add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const std::uint8_t> used,
                       std::span<const double> values, const Msdm2Match& match, std::span<const double> radii,
                       double structure_weight, std::vector<double>& local) {
-  if (order_is_local(adj)) return add_scales(mesh, adj, used, values, match, radii, structure_weight, local);
+  if (vertex_order_is_local(mesh)) return add_scales(mesh, adj, used, values, match, radii, structure_weight, local);
   // Vertices listed in no local order: the walk on a renumbered copy (visit_order.hpp).
   const std::size_t n = mesh.points.size(), stride = 2 * radii.size();
   const Renumbered r = renumbered(mesh, breadth_first_order(adj));

@@ -215,7 +215,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
   // the triangles, visited in space order instead (each sample's distance
   // is its own; only the partial sums' grouping changes).
   const std::vector<Index> vertex_order =
-      nvc > 0 && !detail::corner_order_is_local(a) ? detail::morton_order(a.points) : std::vector<Index>{};
+      nvc > 0 && !detail::vertex_order_is_local(a) ? detail::morton_order(a.points) : std::vector<Index>{};
   const std::vector<Index> face_order =
       nfc > 0 && !detail::triangle_order_is_local(a) ? detail::triangle_space_order(a) : std::vector<Index>{};
 #pragma omp parallel for schedule(dynamic, 1)

@@ -51,19 +51,7 @@ std::vector<Index> morton_order(std::span<const Vec3> points) {
   return order;
 }
 
-bool order_is_local(const Adjacency& adj) {
-  const std::size_t n = adj.ring_offset.empty() ? 0 : adj.ring_offset.size() - 1;
-  std::size_t edges = 0, near = 0;
-  for (std::size_t v = 0; v < n; v += 64)
-    for (Index k = adj.ring_offset[v]; k < adj.ring_offset[v + 1]; ++k) {
-      const Index w = adj.ring_vertex[k];
-      ++edges;
-      near += (w > v ? w - v : v - w) <= kLocalGap;
-    }
-  return edges == 0 || double(near) >= kLocalShare * double(edges);
-}
-
-bool corner_order_is_local(const Mesh& mesh) {
+bool vertex_order_is_local(const Mesh& mesh) {
   std::size_t sampled = 0, near = 0;
   auto close = [](Index a, Index b) { return (a > b ? a - b : b - a) <= kLocalGap; };
   for (std::size_t f = 0; f < mesh.triangles.size(); f += 64) {
@@ -149,7 +137,7 @@ Renumbered renumbered(const Mesh& in, std::vector<Index> order, bool with_adjace
 }
 
 std::optional<Renumbered> renumbered_reference(const Mesh& reference) {
-  if (corner_order_is_local(reference) || count_degenerate_triangles(reference) > 0) return std::nullopt;
+  if (vertex_order_is_local(reference) || count_degenerate_triangles(reference) > 0) return std::nullopt;
   return renumbered(reference, breadth_first_order(build_adjacency(reference)), false);
 }
 

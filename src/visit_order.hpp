@@ -17,19 +17,17 @@
 
 namespace tpdm::detail {
 
-// Whether the vertex order is local: at least kLocalShare of the edges
-// (sampled, one vertex in 64) join vertices at most kLocalGap apart in the
-// order. A grid and a breadth-first order have about a third, the meshes of
-// data/ and ../shared/data/meshes 13 to 59 % (but one: 0 %), a shuffle none.
+// Whether the vertex order is local: at least kLocalShare of the triangles
+// (sampled, one in 64) have two corners at most kLocalGap apart in the
+// order. A grid and a breadth-first order have nearly all, the meshes of
+// ../shared/data/meshes 36 to 100 % but dinosaur.off (0.2 %), a shuffle or
+// a sort by one coordinate under 2 %. (A test of the rings instead, at least 10 % of
+// the edges within kLocalGap, gave the same answer on every one of them.)
 inline constexpr double kLocalShare = 0.1;
 inline constexpr Index kLocalGap = 8;
-bool order_is_local(const Adjacency& adjacency);
-
-// Tests from the triangles alone (no connectivity at hand), at the same
-// share: of the vertex order, sampled triangles with two corners at most
-// kLocalGap apart; of the triangle order, triangles that share a corner with
-// the next one.
-bool corner_order_is_local(const Mesh& mesh);
+bool vertex_order_is_local(const Mesh& mesh);
+// Whether the triangle order is local: at least kLocalShare of the
+// triangles (sampled) share a corner with the next one.
 bool triangle_order_is_local(const Mesh& mesh);
 
 // The points sorted by the cell of a Morton (Z-order) grid over their box,
@@ -59,7 +57,7 @@ Renumbered renumbered(const Mesh& mesh, std::vector<Index> order, bool with_adja
 
 // The meshes of a pair renumbered once for all of its metrics
 // (compare_pair, run_pairs). The reference, breadth first, when its
-// vertices are in no local order (corner_order_is_local) and it holds no
+// vertices are in no local order (vertex_order_is_local) and it holds no
 // degenerate triangle (the triangle keys must stay those of the metrics'
 // triangles); nullopt: as it is.
 std::optional<Renumbered> renumbered_reference(const Mesh& reference);

@@ -62,10 +62,10 @@ TEST(VisitOrder, ShuffledVerticesAreRecognisedAndTheUsualOrdersAreLocal) {
   const Mesh bimba = read_mesh(std::string(TPDM_REPO_DATA) + "/bimba.off");
   const Mesh cow = read_mesh(std::string(TPDM_TEST_DATA) + "/cow.off");
   for (const Mesh* m : {&torus_mesh, &sphere, &bimba, &cow}) {
-    EXPECT_TRUE(detail::order_is_local(build_adjacency(*m))) << m->points.size();
+    EXPECT_TRUE(detail::vertex_order_is_local(*m)) << m->points.size();
     const Mesh s = shuffled(*m, shuffle_of(m->points.size(), 5), true);
     const Adjacency adj = build_adjacency(s);
-    EXPECT_FALSE(detail::order_is_local(adj)) << m->points.size();
+    EXPECT_FALSE(detail::vertex_order_is_local(s)) << m->points.size();
     // The breadth-first order is a permutation, and local.
     const std::vector<Index> order = detail::breadth_first_order(adj);
     std::vector<Index> sorted = order;
@@ -73,7 +73,7 @@ TEST(VisitOrder, ShuffledVerticesAreRecognisedAndTheUsualOrdersAreLocal) {
     std::vector<Index> all(s.points.size());
     std::iota(all.begin(), all.end(), Index{0});
     EXPECT_EQ(sorted, all);
-    EXPECT_TRUE(detail::order_is_local(detail::renumbered(s, order).adjacency)) << m->points.size();
+    EXPECT_TRUE(detail::vertex_order_is_local(detail::renumbered(s, order).mesh)) << m->points.size();
   }
 }
 
@@ -116,7 +116,7 @@ TEST(VisitOrder, CurvatureOfAShuffledMeshIsThatOfTheMeshInItsOwnOrder) {
     const std::vector<Index> perm = shuffle_of(m.points.size(), 9);
     const Mesh s = shuffled(m, perm, true);
     const Adjacency adj = build_adjacency(s);
-    ASSERT_FALSE(detail::order_is_local(adj));
+    ASSERT_FALSE(detail::vertex_order_is_local(s));
     const double radius = 0.15;
     const CurvatureField a = curvature_tensors(m, radius);
     ASSERT_GT(std::accumulate(a.ball_size.begin(), a.ball_size.end(), 0.0) / double(m.points.size()), 12);
@@ -149,7 +149,7 @@ TEST(VisitOrder, KeptBallsOfAShuffledPairAreTheFieldComputedAfresh) {
   const std::vector<Index> perm = shuffle_of(ref.points.size(), 4);
   const Mesh a = shuffled(ref, perm), b = shuffled(dist, perm);
   const Adjacency adj = build_adjacency(a);
-  ASSERT_FALSE(detail::order_is_local(adj));
+  ASSERT_FALSE(detail::vertex_order_is_local(a));
   const double radius = 0.15;
   const CurvatureField fa = curvature_tensors(a, adj, radius);
   const std::vector<std::uint8_t> kept = detail::unchanged_balls(a, adj, b, radius);
@@ -169,7 +169,7 @@ TEST(VisitOrder, CompareAndMsdm2OfAShuffledPairAreThoseOfThePairInItsOwnOrder) {
   const Mesh ref = torus(1.0, 0.4, 120, 60, 0.0, bumps), dist = noisy(ref, 0.004);
   const std::vector<Index> perm = shuffle_of(ref.points.size(), 2);
   const Mesh a = shuffled(ref, perm), b = shuffled(dist, perm);
-  ASSERT_FALSE(detail::order_is_local(build_adjacency(a)));
+  ASSERT_FALSE(detail::vertex_order_is_local(a));
   CompareOptions o;
   o.details = true;
   o.radius_ratio = 0.04;  // balls of about 30 vertices
@@ -201,10 +201,10 @@ TEST(VisitOrder, SurfaceDistancesOfShuffledMeshesAreThoseOfTheirSamplesSearchedA
   const Mesh other = shuffled(c0, shuffle_of(c0.points.size(), 6), true);
   ASSERT_EQ(a.triangles, shared.triangles);
   for (const Mesh* m : {&a, &other}) {
-    EXPECT_FALSE(detail::corner_order_is_local(*m));
+    EXPECT_FALSE(detail::vertex_order_is_local(*m));
     EXPECT_FALSE(detail::triangle_order_is_local(*m));
   }
-  EXPECT_TRUE(detail::corner_order_is_local(a0));
+  EXPECT_TRUE(detail::vertex_order_is_local(a0));
   EXPECT_TRUE(detail::triangle_order_is_local(a0));
   for (const Mesh* b : {&shared, &other})
     for (int k : {0, 1, 4}) {
