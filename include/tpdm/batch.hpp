@@ -75,7 +75,10 @@ struct PairResult {
 };
 
 // One pair of meshes in memory; `prepared` (may be null) must be of `reference`
-// with options.compare. Errors are thrown, not caught.
+// with options.compare. Without it, a reference whose vertices lie in no
+// local order is renumbered for the pair's metrics, the per-vertex values
+// given back in the files' orders (docs/choices.md, "Vertex order"). Errors
+// are thrown, not caught.
 PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const PairOptions& options,
                         const PreparedReference* prepared = nullptr);
 
