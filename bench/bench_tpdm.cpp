@@ -107,9 +107,9 @@ json compare_files(const std::string& ref_path, const std::string& dist_path, co
     dist = std::move(pair.second);
   });
   CompareResult r;
-  CompareOptions o;
-  if (radius_ratio > 0) o.radius_ratio = radius_ratio;
-  j["compare"] = timed([&] { r = compare(ref, dist, o); });
+  PairOptions o;  // TPDM alone, through compare_pair as the command (a pair in no local order renumbered once)
+  if (radius_ratio > 0) o.compare.radius_ratio = radius_ratio;
+  j["compare"] = timed([&] { r = std::move(*compare_pair(ref, dist, o).tpdm); });
   j["write_map"] = timed([&] { write_distance_map(ref, r.ltpdm, 0, r.ltpdm_max, map_path); });
   j["end_to_end"] = since(start);
   j["stages"] = stages(r.seconds);

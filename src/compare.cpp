@@ -20,7 +20,6 @@
 #include "tpdm/tensor_distance.hpp"
 #include "scaling.hpp"
 #include "unchanged_balls.hpp"
-#include "visit_order.hpp"
 
 namespace tpdm {
 
@@ -266,16 +265,6 @@ CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const 
     r.welded_distorted = b.merged;
     return r;
   }
-  // Vertices in no local order: the pipeline on renumbered copies
-  // (visit_order.hpp), the per-vertex values back in the file's order.
-  if (!distorted_index)
-    if (const std::optional<detail::Renumbered> ref = detail::renumbered_reference(reference_in)) {
-      const std::optional<detail::Renumbered> dist = detail::renumbered_like(reference_in, *ref, distorted_in);
-      CompareResult r = compare(ref->mesh, dist ? dist->mesh : distorted_in, o);
-      for (std::vector<double>* a : {&r.ltpdm, &r.ltd, &r.rw_gamma, &r.rw_kappa, &r.distance})
-        if (!a->empty()) *a = detail::in_input_order(*a, ref->order);
-      return r;
-    }
   // Far from unit size: the pair is computed scaled by a power of two (exact).
   const int k = detail::normalising_exponent(reference_in);
   detail::check_relative_size(distorted_in, k);

@@ -75,10 +75,10 @@ struct CompareResult {
 };
 
 // Compares `distorted` against `reference`. Both meshes must be non-empty
-// (read_mesh guarantees it). Warns when they do not look aligned. A
-// reference whose vertices lie in no local order is compared on renumbered
-// copies (docs/choices.md, "Vertex order"): the per-vertex values come back
-// in its order, every number the same to rounding.
+// (read_mesh guarantees it). Warns when they do not look aligned. Its walks
+// renumber a mesh whose vertices lie in no local order, each for itself;
+// compare_pair (batch.hpp) renumbers the whole pair once, faster
+// (docs/choices.md, "Vertex order").
 // `distorted_index`, when given, is an index of `distorted`'s triangles built
 // already (another metric's); it is used when the mesh needs no welding,
 // cleaning or scaling, else one is built as without it. The same values.
@@ -88,8 +88,7 @@ CompareResult compare(const Mesh& reference, const Mesh& distorted, const Compar
 // The reference's side of compare(), computed once for many distorted meshes
 // (tpdm eval, tpdm batch): its connectivity, curvature (eq. 1), eps,
 // roughness weights (Sec. 3.3) and the self-comparison of Sec. 4.1.
-// compare(prepared, d) gives the same bits as compare(reference, d, options)
-// (to rounding where compare renumbers the reference, above).
+// compare(prepared, d) gives the same bits as compare(reference, d, options).
 // It refers to `reference` (or to a copy), which must outlive it.
 struct PreparedReference {
   explicit PreparedReference(const Mesh& reference, const CompareOptions& options = {});

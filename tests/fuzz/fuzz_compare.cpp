@@ -1,7 +1,7 @@
 // libFuzzer target for the geometry: two small meshes made from the input
 // (vertex counts, coordinates from a few values or raw doubles, triangles
-// by index) go through compare(), the prepared reference, welding and the
-// surface distances. Every outcome is a result with finite numbers or a
+// by index) go through compare(), the prepared reference, welding, the
+// surface distances and compare_pair with a held reference. Every outcome is a result with finite numbers or a
 // tpdm::Error that is not internal.
 #include <fuzzer/FuzzedDataProvider.h>
 
@@ -68,6 +68,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (double x : r.ltpdm) check(x);
     const tpdm::PreparedReference prepared(a, o);
     if (tpdm::compare(prepared, b).tpdm != r.tpdm) std::abort();
+  } catch (const tpdm::Error& e) {
+    if (e.code() == tpdm::ErrorCode::internal) std::abort();
+  }
+  try {
+    // The pair's path (compare_pair renumbers a reference in no local order)
+    // and a reference held for many pairs: the same bits.
+    tpdm::PairOptions po;
+    po.metrics = {tpdm::MetricKind::tpdm, tpdm::MetricKind::hausdorff, tpdm::MetricKind::rms};
+    po.compare = o;
+    po.sampling.samples_per_face = 1;
+    const tpdm::PairResult x = tpdm::compare_pair(a, b, po);
+    const tpdm::PairReference held(a, po);
+    const tpdm::PairResult y = held.compare(b);
+    check(x.tpdm->tpdm);
+    check(x.distances->rms);
+    if (x.tpdm->tpdm != y.tpdm->tpdm || x.distances->rms != y.distances->rms || x.tpdm->ltpdm != y.tpdm->ltpdm)
+      std::abort();
   } catch (const tpdm::Error& e) {
     if (e.code() == tpdm::ErrorCode::internal) std::abort();
   }
