@@ -11,7 +11,6 @@
 #include "msdm2_stages.hpp"
 #include "ordered_sum.hpp"
 #include "pair_structures.hpp"
-#include "visit_order.hpp"
 #include "unchanged_balls.hpp"
 #include "tpdm/error.hpp"
 
@@ -136,18 +135,6 @@ Msdm2Direction msdm2_direction(const Mesh& sampled, const Mesh& target, const Ms
 }
 
 Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Options& o) {
-  // Vertices in no local order: both directions on renumbered copies, each
-  // triangle's file index kept for the matching's ties (visit_order.hpp).
-  if (const std::optional<detail::Renumbered> ref = detail::renumbered_reference(reference)) {
-    const std::optional<detail::Renumbered> dist = detail::renumbered_like(reference, *ref, distorted);
-    const Mesh& d = dist ? dist->mesh : distorted;
-    detail::PairStructures structures(ref->mesh, d, ref->triangle_order,
-                                      dist ? std::span<const Index>(dist->triangle_order) : std::span<const Index>{});
-    Msdm2Result r = detail::msdm2(ref->mesh, d, o, &structures);
-    if (dist && !r.local.empty()) r.local = detail::in_input_order(r.local, dist->order);
-    if (!r.local_reverse.empty()) r.local_reverse = detail::in_input_order(r.local_reverse, ref->order);
-    return r;
-  }
   return detail::msdm2(reference, distorted, o, nullptr);
 }
 

@@ -229,8 +229,8 @@ TEST(VisitOrder, SurfaceDistancesOfShuffledMeshesAreThoseOfTheirSamplesSearchedA
 }
 
 TEST(VisitOrder, APairInNoLocalOrderGivesTheMetricsOfItsFiles) {
-  // compare_pair, run_pairs for each reference and msdm2 renumber the
-  // meshes once for every metric: TPDM, MSDM2, FMPD, Hausdorff, RMS, and every
+  // compare_pair and run_pairs (for each reference) renumber the meshes
+  // once for every metric: TPDM, MSDM2, FMPD, Hausdorff, RMS, and every
   // per-vertex value, are those of each metric on the meshes as given (to
   // rounding; the same samples, the same triangle on a tie of the matchings,
   // which MSDM2's interpolation follows), with the distorted mesh of the same
@@ -278,7 +278,7 @@ TEST(VisitOrder, APairInNoLocalOrderGivesTheMetricsOfItsFiles) {
     const SurfaceDistance s = surface_distance(ref, dist, po.sampling);
     const Msdm2Result m = detail::msdm2(ref, dist, po.msdm2, nullptr);
     const FmpdResult f = fmpd(ref, dist, po.fmpd);
-    // msdm2 renumbers the pair as compare_pair does; compare each stage alone.
+    // compare and msdm2 called alone: each stage renumbers for itself.
     PairResult direct;
     direct.tpdm = compare(ref, dist, po.compare);
     direct.msdm2 = msdm2(ref, dist, po.msdm2);
