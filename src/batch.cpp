@@ -163,9 +163,11 @@ PairResult compare_renumbered(const Mesh& file, const detail::Renumbered& ref, c
                               const PairOptions& o, const PreparedReference* prepared) {
   const std::optional<detail::Renumbered> d = detail::renumbered_like(file, ref, distorted);
   const std::span<const Index> none;
-  PairResult r = compare_as_given(ref.mesh, d ? d->mesh : distorted, o, prepared, ref.triangle_order,
-                                  d ? std::span<const Index>(d->triangle_order) : none);
-  to_file_order(r, ref.order, d ? std::span<const Index>(d->order) : none);
+  // renumbered_like leaves empty the orders that are the reference's.
+  const std::span<const Index> d_triangles = !d ? none : d->triangle_order.empty() ? std::span<const Index>(ref.triangle_order)
+                                                                                  : std::span<const Index>(d->triangle_order);
+  PairResult r = compare_as_given(ref.mesh, d ? d->mesh : distorted, o, prepared, ref.triangle_order, d_triangles);
+  to_file_order(r, ref.order, d ? std::span<const Index>(ref.order) : none);
   return r;
 }
 

@@ -107,7 +107,50 @@ std::vector<Index> breadth_first_order(const Adjacency& adj) {
   return order;
 }
 
-Renumbered renumbered(const Mesh& in, std::vector<Index> order, bool with_adjacency) {
+std::vector<Index> spatial_breadth_first_order(const Mesh& mesh) {
+  const std::size_t n = mesh.points.size(), nf = mesh.triangles.size();
+  const std::vector<Index> space = morton_order(mesh.points);  // space[k] = old
+  std::vector<Index> to_space(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) to_space[space[k]] = static_cast<Index>(k);
+  std::vector<Triangle> tri(nf);
+#pragma omp parallel for schedule(static)
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Triangle& t = mesh.triangles[f];
+    tri[f] = {to_space[t[0]], to_space[t[1]], to_space[t[2]]};
+  }
+  // The triangles around each vertex, in the triangles' order (counting sort).
+  std::vector<Index> first(n + 1, 0);
+  for (const Triangle& t : tri)
+    for (Index v : t) ++first[v + 1];
+  for (std::size_t v = 0; v < n; ++v) first[v + 1] += first[v];
+  std::vector<Index> around(first[n]), at(first.begin(), first.end() - 1);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (Index v : tri[f]) around[at[v]++] = static_cast<Index>(f);
+  std::vector<Index> order;
+  order.reserve(n);
+  std::vector<std::uint8_t> seen(n, 0);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (seen[s] || first[s] == first[s + 1]) continue;
+    seen[s] = 1;
+    order.push_back(static_cast<Index>(s));
+    for (std::size_t head = order.size() - 1; head < order.size(); ++head) {
+      const Index v = order[head];
+      for (Index k = first[v]; k < first[v + 1]; ++k)
+        for (Index w : tri[around[k]])
+          if (!seen[w]) seen[w] = 1, order.push_back(w);
+    }
+  }
+  for (Index& v : order) v = space[v];
+  for (std::size_t v = 0; v < n; ++v)
+    if (first[to_space[v]] == first[to_space[v] + 1]) order.push_back(static_cast<Index>(v));
+  return order;
+}
+
+namespace {
+
+// renumbered()'s copy, without its order (kept by the caller).
+Renumbered renumbered_copy(const Mesh& in, std::span<const Index> order, bool with_adjacency) {
   const std::size_t n = in.points.size(), nf = in.triangles.size();
   Renumbered r;
   std::vector<Index> to_new(n);
@@ -119,40 +162,51 @@ Renumbered renumbered(const Mesh& in, std::vector<Index> order, bool with_adjace
     to_new[order[k]] = static_cast<Index>(k);
   }
   // The triangles by their first corner in the new order (a counting sort,
-  // stable): a ball's triangles then lie together too.
+  // stable): a ball's triangles then lie together too. The corners are
+  // renumbered in parallel, the sort is one pass over them.
+  std::vector<Triangle> u(nf);
   std::vector<Index> start(n + 1, 0);
-  for (const Triangle& t : in.triangles) ++start[std::min({to_new[t[0]], to_new[t[1]], to_new[t[2]]}) + 1];
+#pragma omp parallel for schedule(static)
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Triangle& t = in.triangles[f];
+    u[f] = {to_new[t[0]], to_new[t[1]], to_new[t[2]]};
+  }
+  for (const Triangle& t : u) ++start[std::min({t[0], t[1], t[2]}) + 1];
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
   r.triangle_order.resize(nf);
   for (std::size_t f = 0; f < nf; ++f) {
-    const Triangle& t = in.triangles[f];
-    const Triangle u = {to_new[t[0]], to_new[t[1]], to_new[t[2]]};
-    const Index at = start[std::min({u[0], u[1], u[2]})]++;
-    r.mesh.triangles[at] = u;
+    const Triangle& t = u[f];
+    const Index at = start[std::min({t[0], t[1], t[2]})]++;
+    r.mesh.triangles[at] = t;
     r.triangle_order[at] = static_cast<Index>(f);
   }
   if (with_adjacency) r.adjacency = build_adjacency(r.mesh);
+  return r;
+}
+
+}  // namespace
+
+Renumbered renumbered(const Mesh& in, std::vector<Index> order, bool with_adjacency) {
+  Renumbered r = renumbered_copy(in, order, with_adjacency);
   r.order = std::move(order);
   return r;
 }
 
 std::optional<Renumbered> renumbered_reference(const Mesh& reference) {
   if (vertex_order_is_local(reference) || count_degenerate_triangles(reference) > 0) return std::nullopt;
-  return renumbered(reference, breadth_first_order(build_adjacency(reference)), false);
+  return renumbered(reference, spatial_breadth_first_order(reference), false);
 }
 
 std::optional<Renumbered> renumbered_like(const Mesh& file, const Renumbered& reference, const Mesh& distorted) {
   if (distorted.points.size() != reference.order.size() || count_degenerate_triangles(distorted) > 0)
     return std::nullopt;
-  if (!same_connectivity(file, distorted)) return renumbered(distorted, reference.order, false);
+  if (!same_connectivity(file, distorted)) return renumbered_copy(distorted, reference.order, false);
   // The same triangles: the reference's, the points permuted alone.
   Renumbered d;
-  d.order = reference.order;
-  d.triangle_order = reference.triangle_order;
   d.mesh.triangles = reference.mesh.triangles;
-  d.mesh.points.resize(d.order.size());
+  d.mesh.points.resize(reference.order.size());
 #pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < d.order.size(); ++k) d.mesh.points[k] = distorted.points[d.order[k]];
+  for (std::size_t k = 0; k < reference.order.size(); ++k) d.mesh.points[k] = distorted.points[reference.order[k]];
   return d;
 }
 

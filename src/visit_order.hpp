@@ -44,14 +44,22 @@ std::vector<Index> triangle_space_order(const Mesh& mesh);
 // vertices last, in index order): order[new] = old.
 std::vector<Index> breadth_first_order(const Adjacency& adjacency);
 
+// Breadth first without a connectivity: over the triangles around each
+// vertex (in the triangles' order), each component from its first vertex in
+// morton_order, on a copy of the triangles numbered in that order, so that
+// a file in no local order is read in one (unreferenced vertices last, in
+// index order): order[new] = old. For a pair (renumbered_reference): the
+// distorted mesh takes the reference's order.
+std::vector<Index> spatial_breadth_first_order(const Mesh& mesh);
+
 // A mesh with its vertices renumbered: points[new] = in.points[order[new]],
 // the triangles sorted by their first corner in the new order (stable),
 // their corners renumbered.
 struct Renumbered {
   Mesh mesh;
   Adjacency adjacency;                // of `mesh` (empty when not asked for)
-  std::vector<Index> order;           // vertices, new -> old
-  std::vector<Index> triangle_order;  // triangles, new -> old
+  std::vector<Index> order;           // vertices, new -> old (renumbered_like: empty, the reference's)
+  std::vector<Index> triangle_order;  // triangles, new -> old (renumbered_like: empty when the reference's)
 };
 Renumbered renumbered(const Mesh& mesh, std::vector<Index> order, bool with_adjacency = true);
 
@@ -64,7 +72,9 @@ std::optional<Renumbered> renumbered_reference(const Mesh& reference);
 // The distorted mesh in the reference's order, when it has as many vertices
 // (equal indices then still pair the meshes' vertices, and two meshes of the
 // same triangles stay so) and no degenerate triangle; nullopt: as it is.
-// `file`: the reference as given, `reference` its renumbered copy.
+// `file`: the reference as given, `reference` its renumbered copy. The
+// orders are not copied: `order` is left empty (the reference's), and so is
+// `triangle_order` when the triangles are the reference's.
 std::optional<Renumbered> renumbered_like(const Mesh& file, const Renumbered& reference, const Mesh& distorted);
 
 // out[order[k]] = in[k]: per-vertex values of the renumbered mesh in the input's order.

@@ -99,6 +99,53 @@ TEST(VisitOrder, TheOrderDependsOnTheConnectivityAloneAndKeepsUnreferencedVertic
   EXPECT_EQ(got, expected);
 }
 
+TEST(VisitOrder, ThePairsOrderIsBreadthFirstOverTheTrianglesAndTheSameOnAnyThreadCount) {
+  // spatial_breadth_first_order (a pair's renumbering): a permutation, each
+  // component together, every vertex but a component's first sharing a
+  // triangle with a vertex before it, unreferenced vertices last in index
+  // order; a local order; the same on one and two threads. On two tori apart
+  // (two components), shuffled, with two unreferenced vertices.
+  Mesh m = torus(1.0, 0.4, 80, 40, 0.0, bumps);
+  const Mesh second = torus(1.0, 0.4, 30, 15);
+  const Index offset = Index(m.points.size());
+  for (const Vec3& p : second.points) m.points.push_back(p + Vec3(5, 0, 0));
+  for (const Triangle& t : second.triangles) m.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  m = shuffled(m, shuffle_of(m.points.size(), 4), true);
+  m.points.push_back(Vec3(9, 9, 9));
+  m.points.insert(m.points.begin() + 0, Vec3(-9, 9, 9));  // unreferenced, at index 0: every corner moves up by one
+  for (Triangle& t : m.triangles)
+    for (Index& v : t) ++v;
+  set_thread_count(1);
+  const std::vector<Index> order = detail::spatial_breadth_first_order(m);
+  set_thread_count(2);
+  EXPECT_EQ(detail::spatial_breadth_first_order(m), order);
+  set_thread_count(0);
+  const std::size_t n = m.points.size();
+  ASSERT_EQ(order.size(), n);
+  std::vector<Index> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<Index> all(n);
+  std::iota(all.begin(), all.end(), Index{0});
+  ASSERT_EQ(sorted, all);
+  EXPECT_EQ(order[n - 2], Index(0));
+  EXPECT_EQ(order[n - 1], Index(n - 1));
+  std::vector<Index> position(n);
+  for (std::size_t k = 0; k < n; ++k) position[order[k]] = Index(k);
+  const Adjacency adj = build_adjacency(m);
+  std::size_t starts = 0;
+  for (std::size_t k = 0; k + 2 < n; ++k) {
+    const auto ring = adj.neighbours(order[k]);
+    const bool after_one = std::any_of(ring.begin(), ring.end(), [&](Index w) { return position[w] < k; });
+    starts += !after_one;
+    if (!after_one) {  // a component starts: none of its vertices came before
+      for (std::size_t j = 0; j < k; ++j)
+        for (Index w : adj.neighbours(order[j])) ASSERT_LT(position[w], k) << j;
+    }
+  }
+  EXPECT_EQ(starts, 2u);
+  EXPECT_TRUE(detail::vertex_order_is_local(detail::renumbered(m, order).mesh));
+}
+
 TEST(VisitOrder, CurvatureOfAShuffledMeshIsThatOfTheMeshInItsOwnOrder) {
   // A bumpy torus, an open hemisphere (borders) and a sphere with a flipped
   // triangle, a fin (non-manifold edges) and an unreferenced vertex, vertices
