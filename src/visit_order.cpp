@@ -2,6 +2,7 @@
 #include "visit_order.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 
 namespace tpdm::detail {
@@ -119,14 +120,17 @@ std::vector<Index> spatial_breadth_first_order(const Mesh& mesh) {
     const Triangle& t = mesh.triangles[f];
     tri[f] = {to_space[t[0]], to_space[t[1]], to_space[t[2]]};
   }
-  // The triangles around each vertex, in the triangles' order (counting sort).
+  // Around each vertex, the other two corners of each of its triangles, in
+  // the triangles' order (a counting sort): the walk then reads each
+  // vertex's entries together.
   std::vector<Index> first(n + 1, 0);
   for (const Triangle& t : tri)
     for (Index v : t) ++first[v + 1];
   for (std::size_t v = 0; v < n; ++v) first[v + 1] += first[v];
-  std::vector<Index> around(first[n]), at(first.begin(), first.end() - 1);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (Index v : tri[f]) around[at[v]++] = static_cast<Index>(f);
+  std::vector<std::array<Index, 2>> around(first[n]);
+  std::vector<Index> at(first.begin(), first.end() - 1);
+  for (const Triangle& t : tri)
+    for (int k = 0; k < 3; ++k) around[at[t[k]]++] = {t[(k + 1) % 3], t[(k + 2) % 3]};
   std::vector<Index> order;
   order.reserve(n);
   std::vector<std::uint8_t> seen(n, 0);
@@ -137,7 +141,7 @@ std::vector<Index> spatial_breadth_first_order(const Mesh& mesh) {
     for (std::size_t head = order.size() - 1; head < order.size(); ++head) {
       const Index v = order[head];
       for (Index k = first[v]; k < first[v + 1]; ++k)
-        for (Index w : tri[around[k]])
+        for (Index w : around[k])
           if (!seen[w]) seen[w] = 1, order.push_back(w);
     }
   }
