@@ -2,10 +2,12 @@
 // neighbourhoods). A walk reads each vertex's neighbours; when a file lists
 // its vertices in an order unrelated to where they lie (shuffled, or sorted
 // by a coordinate), every ball's vertices are scattered over memory and the
-// walks run up to ten times slower. Such a mesh is renumbered, for the walk
-// only, in an order that depends on its connectivity alone (two meshes of the
-// same triangles get the same one); the results come back in the file's
-// order. docs/choices.md, "Vertex order".
+// walks run up to ten times slower. Such a mesh is renumbered for the walks,
+// breadth first: a pair once, both meshes in the reference's order
+// (spatial_breadth_first_order); a stage alone in an order that depends on
+// its connectivity alone (two meshes of the same triangles get the same
+// one). The results come back in the file's order. docs/choices.md,
+// "Vertex order".
 #pragma once
 
 #include <optional>
