@@ -349,7 +349,7 @@ int CompareCommand::run_one() {
   const std::string dist_name = a_.meshes[1] == "-" ? "standard input" : a_.meshes[1];
   PairOptions po = po_;
   po.compare.progress = progress.stages();
-  PairResult r = compare_pair(m.first, m.second, po);
+  PairResult r = compare_pair_in_place(m.first, m.second, po);  // no copy of a pair it renumbers
   r.reference = {ref_name, m.first.vertex_count(), m.first.triangle_count()};
   r.distorted = {dist_name, m.second.vertex_count(), m.second.triangle_count()};
   std::vector<std::string> warnings = m.first_report.warnings;

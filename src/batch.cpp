@@ -184,6 +184,37 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
   return compare_as_given(reference, distorted, o, prepared);
 }
 
+PairResult compare_pair_in_place(Mesh& reference, Mesh& distorted, const PairOptions& o) {
+  // As compare_pair, with the meshes themselves renumbered: the decisions
+  // of renumbered_reference and renumbered_like, the same meshes as their
+  // copies (the distorted one's triangles renumbered by the reference's order
+  // are the reference's copy's when they are the same triangles).
+  if (detail::vertex_order_is_local(reference) || count_degenerate_triangles(reference) > 0)
+    return compare_as_given(reference, distorted, o, nullptr);
+  const std::vector<Index> order = detail::spatial_breadth_first_order(reference);
+  const bool with_distorted = distorted.points.size() == order.size() && count_degenerate_triangles(distorted) == 0;
+  std::vector<Index> ref_triangles, dist_triangles;
+  bool ref_moved = false, dist_moved = false;
+  auto restore = [&] {
+    if (dist_moved) detail::restore_order(distorted, order, dist_triangles), dist_moved = false;
+    if (ref_moved) detail::restore_order(reference, order, ref_triangles), ref_moved = false;
+  };
+  try {
+    ref_triangles = detail::renumber_in_place(reference, order);
+    ref_moved = true;
+    if (with_distorted) dist_triangles = detail::renumber_in_place(distorted, order), dist_moved = true;
+    const std::span<const Index> none;
+    PairResult r = compare_as_given(reference, distorted, o, nullptr, ref_triangles,
+                                    with_distorted ? std::span<const Index>(dist_triangles) : none);
+    to_file_order(r, order, with_distorted ? std::span<const Index>(order) : none);
+    restore();
+    return r;
+  } catch (...) {
+    restore();
+    throw;
+  }
+}
+
 struct PairReference::Impl {
   const Mesh* mesh;
   PairOptions options;

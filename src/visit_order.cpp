@@ -153,37 +153,46 @@ std::vector<Index> spatial_breadth_first_order(const Mesh& mesh) {
 
 namespace {
 
-// renumbered()'s copy, without its order (kept by the caller).
-Renumbered renumbered_copy(const Mesh& in, std::span<const Index> order, bool with_adjacency) {
-  const std::size_t n = in.points.size(), nf = in.triangles.size();
-  Renumbered r;
+// points[k] = in[order[k]], in parallel.
+std::vector<Vec3> points_in_order(std::span<const Vec3> in, std::span<const Index> order) {
+  std::vector<Vec3> out(order.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = in[order[k]];
+  return out;
+}
+
+// The triangles with their corners renumbered (order: new -> old), sorted by
+// their first corner in the new order (a counting sort, stable: a ball's
+// triangles then lie together too); triangle_order gets new -> old. The
+// corners are renumbered in parallel, the sort is one pass over them.
+std::vector<Triangle> triangles_in_order(std::span<const Triangle> in, std::span<const Index> order,
+                                         std::vector<Index>& triangle_order) {
+  const std::size_t n = order.size(), nf = in.size();
   std::vector<Index> to_new(n);
-  r.mesh.points.resize(n);
-  r.mesh.triangles.resize(nf);
 #pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
-    r.mesh.points[k] = in.points[order[k]];
-    to_new[order[k]] = static_cast<Index>(k);
-  }
-  // The triangles by their first corner in the new order (a counting sort,
-  // stable): a ball's triangles then lie together too. The corners are
-  // renumbered in parallel, the sort is one pass over them.
+  for (std::size_t k = 0; k < n; ++k) to_new[order[k]] = static_cast<Index>(k);
   std::vector<Triangle> u(nf);
-  std::vector<Index> start(n + 1, 0);
 #pragma omp parallel for schedule(static)
-  for (std::size_t f = 0; f < nf; ++f) {
-    const Triangle& t = in.triangles[f];
-    u[f] = {to_new[t[0]], to_new[t[1]], to_new[t[2]]};
-  }
+  for (std::size_t f = 0; f < nf; ++f) u[f] = {to_new[in[f][0]], to_new[in[f][1]], to_new[in[f][2]]};
+  std::vector<Index> start(n + 1, 0);
   for (const Triangle& t : u) ++start[std::min({t[0], t[1], t[2]}) + 1];
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  r.triangle_order.resize(nf);
+  std::vector<Triangle> out(nf);
+  triangle_order.resize(nf);
   for (std::size_t f = 0; f < nf; ++f) {
     const Triangle& t = u[f];
     const Index at = start[std::min({t[0], t[1], t[2]})]++;
-    r.mesh.triangles[at] = t;
-    r.triangle_order[at] = static_cast<Index>(f);
+    out[at] = t;
+    triangle_order[at] = static_cast<Index>(f);
   }
+  return out;
+}
+
+// renumbered()'s copy, without its order (kept by the caller).
+Renumbered renumbered_copy(const Mesh& in, std::span<const Index> order, bool with_adjacency) {
+  Renumbered r;
+  r.mesh.points = points_in_order(in.points, order);
+  r.mesh.triangles = triangles_in_order(in.triangles, order, r.triangle_order);
   if (with_adjacency) r.adjacency = build_adjacency(r.mesh);
   return r;
 }
@@ -194,6 +203,29 @@ Renumbered renumbered(const Mesh& in, std::vector<Index> order, bool with_adjace
   Renumbered r = renumbered_copy(in, order, with_adjacency);
   r.order = std::move(order);
   return r;
+}
+
+std::vector<Index> renumber_in_place(Mesh& mesh, std::span<const Index> order) {
+  std::vector<Index> triangle_order;
+  mesh.points = points_in_order(mesh.points, order);
+  mesh.triangles = triangles_in_order(mesh.triangles, order, triangle_order);
+  return triangle_order;
+}
+
+void restore_order(Mesh& mesh, std::span<const Index> order, std::span<const Index> triangle_order) {
+  {
+    std::vector<Vec3> points(mesh.points.size());
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < order.size(); ++k) points[order[k]] = mesh.points[k];
+    mesh.points = std::move(points);
+  }
+  std::vector<Triangle> triangles(mesh.triangles.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t f = 0; f < triangle_order.size(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    triangles[triangle_order[f]] = {order[t[0]], order[t[1]], order[t[2]]};
+  }
+  mesh.triangles = std::move(triangles);
 }
 
 std::optional<Renumbered> renumbered_reference(const Mesh& reference) {

@@ -79,6 +79,12 @@ std::optional<Renumbered> renumbered_reference(const Mesh& reference);
 // `triangle_order` when the triangles are the reference's.
 std::optional<Renumbered> renumbered_like(const Mesh& file, const Renumbered& reference, const Mesh& distorted);
 
+// renumbered() in place: the mesh becomes renumbered(mesh, order).mesh
+// (each array through one buffer of its size, in turn: no second mesh is
+// held); returns the triangle order. restore_order undoes it exactly.
+std::vector<Index> renumber_in_place(Mesh& mesh, std::span<const Index> order);
+void restore_order(Mesh& mesh, std::span<const Index> order, std::span<const Index> triangle_order);
+
 // out[order[k]] = in[k]: per-vertex values of the renumbered mesh in the input's order.
 template <class T>
 std::vector<T> in_input_order(const std::vector<T>& in, std::span<const Index> order) {

@@ -55,6 +55,34 @@ void expect_close(double a, double b, double tol, double floor, const char* what
   EXPECT_LE(std::abs(a - b), tol * std::max({std::abs(a), std::abs(b), floor})) << what << " at " << v;
 }
 
+// Every number of two pair results the same, bit for bit.
+void expect_same_bits(const PairResult& a, const PairResult& b) {
+  ASSERT_EQ(a.tpdm.has_value(), b.tpdm.has_value());
+  if (a.tpdm) {
+    EXPECT_EQ(a.tpdm->tpdm, b.tpdm->tpdm);
+    EXPECT_EQ(a.tpdm->ltpdm, b.tpdm->ltpdm);
+    EXPECT_EQ(a.tpdm->distance, b.tpdm->distance);
+  }
+  ASSERT_EQ(a.msdm2.has_value(), b.msdm2.has_value());
+  if (a.msdm2) {
+    EXPECT_EQ(a.msdm2->msdm2, b.msdm2->msdm2);
+    EXPECT_EQ(a.msdm2->reverse, b.msdm2->reverse);
+    EXPECT_EQ(a.msdm2->local, b.msdm2->local);
+    EXPECT_EQ(a.msdm2->local_reverse, b.msdm2->local_reverse);
+  }
+  ASSERT_EQ(a.fmpd.has_value(), b.fmpd.has_value());
+  if (a.fmpd) {
+    EXPECT_EQ(a.fmpd->unclamped, b.fmpd->unclamped);
+    EXPECT_EQ(a.fmpd->local_reference, b.fmpd->local_reference);
+    EXPECT_EQ(a.fmpd->local_distorted, b.fmpd->local_distorted);
+  }
+  ASSERT_EQ(a.distances.has_value(), b.distances.has_value());
+  if (a.distances) {
+    EXPECT_EQ(a.distances->hausdorff, b.distances->hausdorff);
+    EXPECT_EQ(a.distances->rms, b.distances->rms);
+  }
+}
+
 }  // namespace
 
 TEST(VisitOrder, ShuffledVerticesAreRecognisedAndTheUsualOrdersAreLocal) {
@@ -320,6 +348,15 @@ TEST(VisitOrder, APairInNoLocalOrderGivesTheMetricsOfItsFiles) {
     EXPECT_EQ(single.tpdm->tpdm, one.tpdm->tpdm);
     EXPECT_EQ(single.msdm2->reverse, one.msdm2->reverse);
     EXPECT_EQ(single.distances->rms, one.distances->rms);
+    // The command's compare_pair_in_place: the same bits, and the meshes as given again.
+    {
+      Mesh a = ref, b = dist;
+      expect_same_bits(compare_pair_in_place(a, b, po), one);
+      EXPECT_EQ(a.points, ref.points);
+      EXPECT_EQ(a.triangles, ref.triangles);
+      EXPECT_EQ(b.points, dist.points);
+      EXPECT_EQ(b.triangles, dist.triangles);
+    }
     // The meshes as given (a prepared reference and MSDM2's stages renumber alone).
     const CompareResult t = compare(PreparedReference(ref, po.compare), dist);
     const SurfaceDistance s = surface_distance(ref, dist, po.sampling);

@@ -82,6 +82,12 @@ struct PairResult {
 PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const PairOptions& options,
                         const PreparedReference* prepared = nullptr);
 
+// compare_pair's result (the same bits) without a copy of the meshes: a pair
+// that compare_pair would renumber is renumbered in place while it runs
+// (1M vertices: about 100 MB less at the peak), and the meshes are as given
+// again, bit for bit, when it returns or throws.
+PairResult compare_pair_in_place(Mesh& reference, Mesh& distorted, const PairOptions& options);
+
 // A reference held for many pairs (run_pairs' each reference, the Python
 // module's PreparedReference and file references): TPDM's side prepared once
 // (PreparedReference, with MetricKind::tpdm), on a renumbered copy when the
