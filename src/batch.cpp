@@ -184,35 +184,64 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
   return compare_as_given(reference, distorted, o, prepared);
 }
 
+namespace {
+
+// A mesh renumbered in place (renumber_in_place) until restore(); if an
+// exception leaves first, it is put back on the way out (and left as it is
+// should that fail too: the pair has failed already).
+class RenumberedInPlace {
+ public:
+  RenumberedInPlace(Mesh& mesh, std::span<const Index> order)
+      : mesh_(mesh), order_(order), triangles_(detail::renumber_in_place(mesh, order)) {}
+  ~RenumberedInPlace() {
+    if (!restored_) try {
+        detail::restore_order(mesh_, order_, triangles_);
+      } catch (...) {
+      }
+  }
+  RenumberedInPlace(const RenumberedInPlace&) = delete;
+  RenumberedInPlace& operator=(const RenumberedInPlace&) = delete;
+  std::span<const Index> triangle_order() const { return triangles_; }
+  void restore() {
+    detail::restore_order(mesh_, order_, triangles_);
+    restored_ = true;
+  }
+
+ private:
+  Mesh& mesh_;
+  std::span<const Index> order_;
+  std::vector<Index> triangles_;
+  bool restored_ = false;
+};
+
+// compare_renumbered with the distorted mesh renumbered in place (as
+// renumbered_like would copy it: of the same triangles, it gets the
+// reference's copy's triangles) and put back; the reference already
+// renumbered by `order` (new -> old), its triangles' file order
+// `ref_triangles`.
+PairResult compare_distorted_in_place(const Mesh& reference, std::span<const Index> order,
+                                      std::span<const Index> ref_triangles, Mesh& distorted, const PairOptions& o,
+                                      const PreparedReference* prepared) {
+  std::optional<RenumberedInPlace> d;
+  if (distorted.points.size() == order.size() && count_degenerate_triangles(distorted) == 0) d.emplace(distorted, order);
+  const std::span<const Index> none;
+  PairResult r = compare_as_given(reference, distorted, o, prepared, ref_triangles, d ? d->triangle_order() : none);
+  to_file_order(r, order, d ? order : none);
+  if (d) d->restore();
+  return r;
+}
+
+}  // namespace
+
 PairResult compare_pair_in_place(Mesh& reference, Mesh& distorted, const PairOptions& o) {
-  // As compare_pair, with the meshes themselves renumbered: the decisions
-  // of renumbered_reference and renumbered_like, the same meshes as their
-  // copies (the distorted one's triangles renumbered by the reference's order
-  // are the reference's copy's when they are the same triangles).
+  // renumbered_reference's decision, on the meshes themselves.
   if (detail::vertex_order_is_local(reference) || count_degenerate_triangles(reference) > 0)
     return compare_as_given(reference, distorted, o, nullptr);
   const std::vector<Index> order = detail::spatial_breadth_first_order(reference);
-  const bool with_distorted = distorted.points.size() == order.size() && count_degenerate_triangles(distorted) == 0;
-  std::vector<Index> ref_triangles, dist_triangles;
-  bool ref_moved = false, dist_moved = false;
-  auto restore = [&] {
-    if (dist_moved) detail::restore_order(distorted, order, dist_triangles), dist_moved = false;
-    if (ref_moved) detail::restore_order(reference, order, ref_triangles), ref_moved = false;
-  };
-  try {
-    ref_triangles = detail::renumber_in_place(reference, order);
-    ref_moved = true;
-    if (with_distorted) dist_triangles = detail::renumber_in_place(distorted, order), dist_moved = true;
-    const std::span<const Index> none;
-    PairResult r = compare_as_given(reference, distorted, o, nullptr, ref_triangles,
-                                    with_distorted ? std::span<const Index>(dist_triangles) : none);
-    to_file_order(r, order, with_distorted ? std::span<const Index>(order) : none);
-    restore();
-    return r;
-  } catch (...) {
-    restore();
-    throw;
-  }
+  RenumberedInPlace ref(reference, order);
+  PairResult r = compare_distorted_in_place(reference, order, ref.triangle_order(), distorted, o, nullptr);
+  ref.restore();
+  return r;
 }
 
 struct PairReference::Impl {
@@ -238,6 +267,13 @@ const Mesh& PairReference::mesh() const { return *impl_->mesh; }
 PairResult PairReference::compare(const Mesh& distorted) const {
   const Impl& i = *impl_;
   return i.renumbered ? compare_renumbered(*i.mesh, *i.renumbered, distorted, i.options, i.prepared.get())
+                      : compare_pair(*i.mesh, distorted, i.options, i.prepared.get());
+}
+
+PairResult PairReference::compare_in_place(Mesh& distorted) const {
+  const Impl& i = *impl_;
+  return i.renumbered ? compare_distorted_in_place(i.renumbered->mesh, i.renumbered->order, i.renumbered->triangle_order,
+                                                   distorted, i.options, i.prepared.get())
                       : compare_pair(*i.mesh, distorted, i.options, i.prepared.get());
 }
 
@@ -283,7 +319,7 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
       if (!held) held = std::make_unique<const PairReference>(*ref, o);
       ReadReport dist_report;
       dist = std::make_unique<Mesh>(read_mesh(row.distorted, &dist_report, o.read));
-      PairResult c = held->compare(*dist);
+      PairResult c = held->compare_in_place(*dist);
       r = std::move(c);
       add_unique(r.warnings, ref_report.warnings);
       add_unique(r.warnings, dist_report.warnings);

@@ -356,6 +356,12 @@ TEST(VisitOrder, APairInNoLocalOrderGivesTheMetricsOfItsFiles) {
       EXPECT_EQ(a.triangles, ref.triangles);
       EXPECT_EQ(b.points, dist.points);
       EXPECT_EQ(b.triangles, dist.triangles);
+      // run_pairs' PairReference::compare_in_place: the bits of compare.
+      const PairReference held(ref, po);
+      Mesh c = dist;
+      expect_same_bits(held.compare_in_place(c), held.compare(dist));
+      EXPECT_EQ(c.points, dist.points);
+      EXPECT_EQ(c.triangles, dist.triangles);
     }
     // The meshes as given (a prepared reference and MSDM2's stages renumber alone).
     const CompareResult t = compare(PreparedReference(ref, po.compare), dist);

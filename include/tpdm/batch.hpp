@@ -104,6 +104,10 @@ class PairReference {
   const Mesh& mesh() const;
   // One pair, against `distorted`; errors are thrown, not caught.
   PairResult compare(const Mesh& distorted) const;
+  // The same bits, with a distorted mesh that the pair renumbers renumbered
+  // in place while it runs instead of copied (compare_pair_in_place), and
+  // put back, bit for bit, when it returns (run_pairs).
+  PairResult compare_in_place(Mesh& distorted) const;
 
  private:
   struct Impl;
