@@ -223,7 +223,7 @@ PairResult compare_distorted_in_place(const Mesh& reference, std::span<const Ind
                                       std::span<const Index> ref_triangles, Mesh& distorted, const PairOptions& o,
                                       const PreparedReference* prepared) {
   std::optional<RenumberedInPlace> d;
-  if (distorted.points.size() == order.size() && count_degenerate_triangles(distorted) == 0) d.emplace(distorted, order);
+  if (detail::takes_reference_order(distorted, order.size())) d.emplace(distorted, order);
   const std::span<const Index> none;
   PairResult r = compare_as_given(reference, distorted, o, prepared, ref_triangles, d ? d->triangle_order() : none);
   to_file_order(r, order, d ? order : none);
@@ -234,9 +234,7 @@ PairResult compare_distorted_in_place(const Mesh& reference, std::span<const Ind
 }  // namespace
 
 PairResult compare_pair_in_place(Mesh& reference, Mesh& distorted, const PairOptions& o) {
-  // renumbered_reference's decision, on the meshes themselves.
-  if (detail::vertex_order_is_local(reference) || count_degenerate_triangles(reference) > 0)
-    return compare_as_given(reference, distorted, o, nullptr);
+  if (!detail::renumbers_reference(reference)) return compare_as_given(reference, distorted, o, nullptr);
   const std::vector<Index> order = detail::spatial_breadth_first_order(reference);
   RenumberedInPlace ref(reference, order);
   PairResult r = compare_distorted_in_place(reference, order, ref.triangle_order(), distorted, o, nullptr);

@@ -228,14 +228,21 @@ void restore_order(Mesh& mesh, std::span<const Index> order, std::span<const Ind
   mesh.triangles = std::move(triangles);
 }
 
+bool renumbers_reference(const Mesh& reference) {
+  return !vertex_order_is_local(reference) && count_degenerate_triangles(reference) == 0;
+}
+
+bool takes_reference_order(const Mesh& distorted, std::size_t reference_vertices) {
+  return distorted.points.size() == reference_vertices && count_degenerate_triangles(distorted) == 0;
+}
+
 std::optional<Renumbered> renumbered_reference(const Mesh& reference) {
-  if (vertex_order_is_local(reference) || count_degenerate_triangles(reference) > 0) return std::nullopt;
+  if (!renumbers_reference(reference)) return std::nullopt;
   return renumbered(reference, spatial_breadth_first_order(reference), false);
 }
 
 std::optional<Renumbered> renumbered_like(const Mesh& file, const Renumbered& reference, const Mesh& distorted) {
-  if (distorted.points.size() != reference.order.size() || count_degenerate_triangles(distorted) > 0)
-    return std::nullopt;
+  if (!takes_reference_order(distorted, reference.order.size())) return std::nullopt;
   if (!same_connectivity(file, distorted)) return renumbered_copy(distorted, reference.order, false);
   // The same triangles: the reference's, the points permuted alone.
   Renumbered d;

@@ -71,6 +71,10 @@ Renumbered renumbered(const Mesh& mesh, std::vector<Index> order, bool with_adja
 // degenerate triangle (the triangle keys must stay those of the metrics'
 // triangles); nullopt: as it is.
 std::optional<Renumbered> renumbered_reference(const Mesh& reference);
+// Their decisions alone (for renumbering in place: batch.cpp): whether the
+// reference is renumbered, and whether a distorted mesh then takes its order.
+bool renumbers_reference(const Mesh& reference);
+bool takes_reference_order(const Mesh& distorted, std::size_t reference_vertices);
 // The distorted mesh in the reference's order, when it has as many vertices
 // (equal indices then still pair the meshes' vertices, and two meshes of the
 // same triangles stay so) and no degenerate triangle; nullopt: as it is.

@@ -85,7 +85,8 @@ PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const Pair
 // compare_pair's result (the same bits) without a copy of the meshes: a pair
 // that compare_pair would renumber is renumbered in place while it runs
 // (1M vertices: about 100 MB less at the peak), and the meshes are as given
-// again, bit for bit, when it returns or throws.
+// again, bit for bit, when it returns (and when it throws, unless putting
+// them back runs out of memory too).
 PairResult compare_pair_in_place(Mesh& reference, Mesh& distorted, const PairOptions& options);
 
 // A reference held for many pairs (run_pairs' each reference, the Python
