@@ -155,37 +155,6 @@ void to_file_order(PairResult& r, std::span<const Index> ref, std::span<const In
   if (r.fmpd) back(r.fmpd->local_reference, ref), back(r.fmpd->local_distorted, dist);
 }
 
-// A pair whose reference is renumbered (`file` as given, `ref` its copy;
-// `prepared`, may be null, of ref.mesh): the distorted mesh in its order too
-// when it can be, every metric on the copies, the per-vertex values back in
-// the files' orders.
-PairResult compare_renumbered(const Mesh& file, const detail::Renumbered& ref, const Mesh& distorted,
-                              const PairOptions& o, const PreparedReference* prepared) {
-  const std::optional<detail::Renumbered> d = detail::renumbered_like(file, ref, distorted);
-  const std::span<const Index> none;
-  // renumbered_like leaves empty the orders that are the reference's.
-  const std::span<const Index> d_triangles = !d ? none : d->triangle_order.empty() ? std::span<const Index>(ref.triangle_order)
-                                                                                  : std::span<const Index>(d->triangle_order);
-  PairResult r = compare_as_given(ref.mesh, d ? d->mesh : distorted, o, prepared, ref.triangle_order, d_triangles);
-  to_file_order(r, ref.order, d ? std::span<const Index>(ref.order) : none);
-  return r;
-}
-
-}  // namespace
-
-PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const PairOptions& o,
-                        const PreparedReference* prepared) {
-  // Vertices in no local order: the metrics on renumbered copies
-  // (visit_order.hpp). A prepared reference is of the mesh as given: its
-  // stages renumber alone.
-  if (!prepared)
-    if (const std::optional<detail::Renumbered> ref = detail::renumbered_reference(reference))
-      return compare_renumbered(reference, *ref, distorted, o, nullptr);
-  return compare_as_given(reference, distorted, o, prepared);
-}
-
-namespace {
-
 // A mesh renumbered in place (renumber_in_place) until restore(); if an
 // exception leaves first, it is put back on the way out (and left as it is
 // should that fail too: the pair has failed already).
@@ -214,11 +183,11 @@ class RenumberedInPlace {
   bool restored_ = false;
 };
 
-// compare_renumbered with the distorted mesh renumbered in place (as
-// renumbered_like would copy it: of the same triangles, it gets the
-// reference's copy's triangles) and put back; the reference already
-// renumbered by `order` (new -> old), its triangles' file order
-// `ref_triangles`.
+// A pair whose reference is renumbered by `order` (new -> old; its
+// triangles' file order `ref_triangles`; `prepared`, may be null, of it):
+// the distorted mesh renumbered in place too when it can be, and put back;
+// every metric on the renumbered meshes, the per-vertex values back in the
+// files' orders.
 PairResult compare_distorted_in_place(const Mesh& reference, std::span<const Index> order,
                                       std::span<const Index> ref_triangles, Mesh& distorted, const PairOptions& o,
                                       const PreparedReference* prepared) {
@@ -231,7 +200,31 @@ PairResult compare_distorted_in_place(const Mesh& reference, std::span<const Ind
   return r;
 }
 
+// The same with a distorted mesh of the caller's that may not change: one
+// that takes the reference's order is renumbered on a copy.
+PairResult compare_renumbered(const detail::Renumbered& ref, const Mesh& distorted, const PairOptions& o,
+                              const PreparedReference* prepared) {
+  if (detail::takes_reference_order(distorted, ref.order.size())) {
+    Mesh copy = distorted;
+    return compare_distorted_in_place(ref.mesh, ref.order, ref.triangle_order, copy, o, prepared);
+  }
+  PairResult r = compare_as_given(ref.mesh, distorted, o, prepared, ref.triangle_order);
+  to_file_order(r, ref.order, {});
+  return r;
+}
+
 }  // namespace
+
+PairResult compare_pair(const Mesh& reference, const Mesh& distorted, const PairOptions& o,
+                        const PreparedReference* prepared) {
+  // Vertices in no local order: the metrics on renumbered copies
+  // (visit_order.hpp). A prepared reference is of the mesh as given: its
+  // stages renumber alone.
+  if (!prepared)
+    if (const std::optional<detail::Renumbered> ref = detail::renumbered_reference(reference))
+      return compare_renumbered(*ref, distorted, o, nullptr);
+  return compare_as_given(reference, distorted, o, prepared);
+}
 
 PairResult compare_pair_in_place(Mesh& reference, Mesh& distorted, const PairOptions& o) {
   if (!detail::renumbers_reference(reference)) return compare_as_given(reference, distorted, o, nullptr);
@@ -264,7 +257,7 @@ const Mesh& PairReference::mesh() const { return *impl_->mesh; }
 
 PairResult PairReference::compare(const Mesh& distorted) const {
   const Impl& i = *impl_;
-  return i.renumbered ? compare_renumbered(*i.mesh, *i.renumbered, distorted, i.options, i.prepared.get())
+  return i.renumbered ? compare_renumbered(*i.renumbered, distorted, i.options, i.prepared.get())
                       : compare_pair(*i.mesh, distorted, i.options, i.prepared.get());
 }
 

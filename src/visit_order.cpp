@@ -188,19 +188,13 @@ std::vector<Triangle> triangles_in_order(std::span<const Triangle> in, std::span
   return out;
 }
 
-// renumbered()'s copy, without its order (kept by the caller).
-Renumbered renumbered_copy(const Mesh& in, std::span<const Index> order, bool with_adjacency) {
+}  // namespace
+
+Renumbered renumbered(const Mesh& in, std::vector<Index> order, bool with_adjacency) {
   Renumbered r;
   r.mesh.points = points_in_order(in.points, order);
   r.mesh.triangles = triangles_in_order(in.triangles, order, r.triangle_order);
   if (with_adjacency) r.adjacency = build_adjacency(r.mesh);
-  return r;
-}
-
-}  // namespace
-
-Renumbered renumbered(const Mesh& in, std::vector<Index> order, bool with_adjacency) {
-  Renumbered r = renumbered_copy(in, order, with_adjacency);
   r.order = std::move(order);
   return r;
 }
@@ -239,18 +233,6 @@ bool takes_reference_order(const Mesh& distorted, std::size_t reference_vertices
 std::optional<Renumbered> renumbered_reference(const Mesh& reference) {
   if (!renumbers_reference(reference)) return std::nullopt;
   return renumbered(reference, spatial_breadth_first_order(reference), false);
-}
-
-std::optional<Renumbered> renumbered_like(const Mesh& file, const Renumbered& reference, const Mesh& distorted) {
-  if (!takes_reference_order(distorted, reference.order.size())) return std::nullopt;
-  if (!same_connectivity(file, distorted)) return renumbered_copy(distorted, reference.order, false);
-  // The same triangles: the reference's, the points permuted alone.
-  Renumbered d;
-  d.mesh.triangles = reference.mesh.triangles;
-  d.mesh.points.resize(reference.order.size());
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < reference.order.size(); ++k) d.mesh.points[k] = distorted.points[reference.order[k]];
-  return d;
 }
 
 }  // namespace tpdm::detail

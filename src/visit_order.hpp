@@ -60,8 +60,8 @@ std::vector<Index> spatial_breadth_first_order(const Mesh& mesh);
 struct Renumbered {
   Mesh mesh;
   Adjacency adjacency;                // of `mesh` (empty when not asked for)
-  std::vector<Index> order;           // vertices, new -> old (renumbered_like: empty, the reference's)
-  std::vector<Index> triangle_order;  // triangles, new -> old (renumbered_like: empty when the reference's)
+  std::vector<Index> order;           // vertices, new -> old
+  std::vector<Index> triangle_order;  // triangles, new -> old
 };
 Renumbered renumbered(const Mesh& mesh, std::vector<Index> order, bool with_adjacency = true);
 
@@ -71,17 +71,13 @@ Renumbered renumbered(const Mesh& mesh, std::vector<Index> order, bool with_adja
 // degenerate triangle (the triangle keys must stay those of the metrics'
 // triangles); nullopt: as it is.
 std::optional<Renumbered> renumbered_reference(const Mesh& reference);
-// Their decisions alone (for renumbering in place: batch.cpp): whether the
-// reference is renumbered, and whether a distorted mesh then takes its order.
+// Its decision alone (for renumbering in place: batch.cpp).
 bool renumbers_reference(const Mesh& reference);
+// Whether the distorted mesh takes the renumbered reference's order: when it
+// has as many vertices (equal indices then still pair the meshes' vertices,
+// and two meshes of the same triangles stay so) and no degenerate triangle
+// (renumber_in_place); otherwise it stays as it is.
 bool takes_reference_order(const Mesh& distorted, std::size_t reference_vertices);
-// The distorted mesh in the reference's order, when it has as many vertices
-// (equal indices then still pair the meshes' vertices, and two meshes of the
-// same triangles stay so) and no degenerate triangle; nullopt: as it is.
-// `file`: the reference as given, `reference` its renumbered copy. The
-// orders are not copied: `order` is left empty (the reference's), and so is
-// `triangle_order` when the triangles are the reference's.
-std::optional<Renumbered> renumbered_like(const Mesh& file, const Renumbered& reference, const Mesh& distorted);
 
 // renumbered() in place: the mesh becomes renumbered(mesh, order).mesh
 // (each array through one buffer of its size, in turn: no second mesh is
