@@ -620,7 +620,8 @@ int main(int argc, char** argv) {
     };
     const char* noisy = "met in docs/performance.md's interleaved runs; it varies with the machine's load";
     const char* walk = "eq. 1's frontier (crossing edges, cut triangles) and the per-mesh work take >= 0.93 s of each "
-                       "field even with a free walk; a patch-local walk measured 1.4x slower (twelfth session)";
+                       "field even with a free walk; a patch-local walk measured 1.4x slower (twelfth session); the distorted "
+                       "balls from the reference's walk saved at most 3 % (nineteenth; docs/performance.md)";
     const char* msdm2 = "MEPP2's neighbourhoods (up to 0.02 of the box) hold ~720 vertices at 1M; this pair's noise "
                         "(0.001 of the diagonal, half an edge) makes it about 1.25x dearer than the file pair's (0.0002), "
                         "which meets 10 s in one direction (fourteenth session)";
