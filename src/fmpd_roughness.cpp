@@ -2,6 +2,9 @@
 // curvature (Wang et al. 2012, Section 3; the authors' MATLAB code).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
 
 #include "ordered_sum.hpp"
 #include "tpdm/adjacency.hpp"
@@ -22,6 +25,54 @@ double corner_angle(const Vec3& at, const Vec3& p, const Vec3& q) {
   if (lu >= 1e-10) u /= lu;
   if (lv >= 1e-10) v /= lv;
   return std::acos(std::clamp(u.dot(v), -1.0, 1.0));
+}
+
+// Whether v is on the border as the MATLAB code decides it: one of its
+// triangles' edges v -> next or prev -> v has no reverse among its triangles.
+// Each triangle against each: for a few triangles.
+bool on_border(const Mesh& mesh, std::span<const Index> faces, Index v) {
+  for (Index f : faces) {
+    const Triangle& t = mesh.triangles[f];
+    const int k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+    const Index next = t[(k + 1) % 3], prev = t[(k + 2) % 3];
+    bool back_next = false, back_prev = false;
+    for (Index g : faces) {
+      const Triangle& s = mesh.triangles[g];
+      const int j = s[0] == v ? 0 : s[1] == v ? 1 : 2;
+      back_next |= s[(j + 2) % 3] == next;  // next -> v
+      back_prev |= s[(j + 1) % 3] == prev;  // v -> prev
+    }
+    if (!back_next || !back_prev) return true;
+  }
+  return false;
+}
+
+// Up to this many triangles around a vertex, on_border; beyond, on_border_sorted
+// (a fan of n triangles around one vertex would cost n^2).
+constexpr std::size_t kFewFaces = 16;
+
+// The same decision in O(k log k): each neighbour's two directions marked at
+// its place in v's sorted ring; a neighbour with one direction alone is a
+// border. A neighbour missing from the ring (a triangle that repeats v) falls
+// back to on_border.
+bool on_border_sorted(const Mesh& mesh, const Adjacency& adj, Index v, std::vector<std::uint8_t>& seen) {
+  const auto ring = adj.neighbours(v);
+  const auto faces = adj.faces(v);
+  seen.assign(ring.size(), 0);
+  auto mark = [&](Index x, std::uint8_t bit) {
+    const auto it = std::lower_bound(ring.begin(), ring.end(), x);
+    if (it == ring.end() || *it != x) return false;
+    seen[static_cast<std::size_t>(it - ring.begin())] |= bit;
+    return true;
+  };
+  for (Index f : faces) {
+    const Triangle& t = mesh.triangles[f];
+    const int k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+    if (!mark(t[(k + 1) % 3], 1) || !mark(t[(k + 2) % 3], 2)) return on_border(mesh, faces, v);
+  }
+  for (std::uint8_t s : seen)
+    if (s == 1 || s == 2) return true;
+  return false;
 }
 
 }  // namespace
@@ -66,30 +117,25 @@ FmpdRoughness fmpd_roughness(const Mesh& mesh, const Adjacency& adj, const FmpdO
   r.mass.assign(n, 0.0);
   // Gaussian curvature: 2 pi (pi on the border: a directed edge without its
   // reverse) minus the angles; the lumped mass.
-#pragma omp parallel for schedule(static)
-  for (std::size_t v = 0; v < n; ++v) {
-    const auto faces = adj.faces(static_cast<Index>(v));
-    if (faces.empty()) continue;
-    double angles = 0, mass = 0;
-    bool border = false;
-    for (Index f : faces) {
-      const Triangle& t = mesh.triangles[f];
-      const int k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
-      angles += angle[f][k];
-      mass += area[f] / 3.0;
-      // v -> next must come back as next -> v in another triangle of v, and prev -> v as v -> prev.
-      const Index next = t[(k + 1) % 3], prev = t[(k + 2) % 3];
-      bool back_next = false, back_prev = false;
-      for (Index g : faces) {
-        const Triangle& s = mesh.triangles[g];
-        const int j = s[0] == v ? 0 : s[1] == v ? 1 : 2;
-        back_next |= s[(j + 2) % 3] == next;  // next -> v
-        back_prev |= s[(j + 1) % 3] == prev;  // v -> prev
+#pragma omp parallel
+  {
+    std::vector<std::uint8_t> seen;  // per neighbour: bit 0 v -> it, bit 1 it -> v (on_border_sorted)
+#pragma omp for schedule(static)
+    for (std::size_t v = 0; v < n; ++v) {
+      const auto faces = adj.faces(static_cast<Index>(v));
+      if (faces.empty()) continue;
+      double angles = 0, mass = 0;
+      for (Index f : faces) {
+        const Triangle& t = mesh.triangles[f];
+        const int k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+        angles += angle[f][k];
+        mass += area[f] / 3.0;
       }
-      border |= !back_next || !back_prev;
+      const bool border = faces.size() <= kFewFaces ? on_border(mesh, faces, static_cast<Index>(v))
+                                                    : on_border_sorted(mesh, adj, static_cast<Index>(v), seen);
+      r.gaussian[v] = (border ? kPi : 2 * kPi) - angles;
+      r.mass[v] = mass;
     }
-    r.gaussian[v] = (border ? kPi : 2 * kPi) - angles;
-    r.mass[v] = mass;
   }
   // Local roughness: |(L |K|)_v| / L_vv, L = D - W the cotangent Laplacian.
 #pragma omp parallel for schedule(static)

@@ -4,6 +4,7 @@
 // the same bits for any thread count.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 #include "pairs.hpp"
@@ -29,6 +30,19 @@ Mesh moved(Mesh m, double scale) {
   return m;
 }
 
+// n triangles around vertex 0 (the hub, at height h) to a circle of n
+// vertices; `flip` reverses triangle 0, `drop` leaves triangle 0 out.
+Mesh fan(int n, double h, bool flip = false, bool drop = false) {
+  Mesh m;
+  m.points.push_back(Vec3(0, 0, h));
+  for (int i = 0; i < n; ++i) m.points.push_back(Vec3(std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n), 0));
+  for (int i = 0; i < n; ++i) {
+    const Index a = static_cast<Index>(1 + i), b = static_cast<Index>(1 + (i + 1) % n);
+    if (i == 0 && drop) continue;
+    m.triangles.push_back(i == 0 && flip ? Triangle{0, b, a} : Triangle{0, a, b});
+  }
+  return m;
+}
 
 }  // namespace
 
@@ -54,6 +68,29 @@ TEST(Fmpd, AngleDeficitHasGaussBonnetsTotals) {
     EXPECT_NEAR(sphere.gaussian[v] / sphere.mass[v], 1 / 4.0, 0.06) << v;
   EXPECT_NEAR(sphere.area, 4 * kPi * 4, 0.01 * 4 * kPi * 4);
   EXPECT_LT(sphere.mean, 0.01);
+}
+
+TEST(Fmpd, BorderOfAVertexOfAnyValenceAsTheMatlabCodeDecidesIt) {
+  // The hub's angle deficit, 2 pi (interior) or pi (border: an edge of its
+  // triangles without its reverse) minus its angles, with few triangles
+  // around it (each against each) and with many (its sorted ring).
+  // (acos of nearly 1 for the hub's thin corners: 20,000 of them add ~1e-8.)
+  constexpr double kTol = 1e-6;
+  for (const int n : {8, 20000}) {
+    const double step = 2 * kPi / n;
+    EXPECT_NEAR(fmpd_roughness(fan(n, 0.0)).gaussian[0], 0.0, kTol) << n;  // a flat disk: interior
+    const FmpdRoughness cone = fmpd_roughness(fan(n, 0.5));
+    const double apex = 2 * std::asin(std::sin(step / 2) / std::sqrt(1.25));  // each triangle's angle at the hub
+    EXPECT_NEAR(cone.gaussian[0], 2 * kPi - n * apex, kTol) << n;
+    EXPECT_GT(cone.gaussian[0], 0.0) << n;
+    // One triangle left out: the hub is on the border.
+    EXPECT_NEAR(fmpd_roughness(fan(n, 0.0, false, true)).gaussian[0], kPi - (n - 1) * step, kTol) << n;
+    // One triangle reversed: its two edges at the hub have no reverse, a border too.
+    EXPECT_NEAR(fmpd_roughness(fan(n, 0.0, true)).gaussian[0], kPi - n * step, kTol) << n;
+    // The rim is a border everywhere: pi minus its two corners.
+    const FmpdRoughness disk = fmpd_roughness(fan(n, 0.0));
+    EXPECT_NEAR(disk.gaussian[1], kPi - (kPi - step), kTol) << n;
+  }
 }
 
 TEST(Fmpd, IdenticalMeshesGiveZeroAndNoiseRaisesIt) {
