@@ -193,7 +193,8 @@ class PrismBounds {
 // shared connectivity the vertices are samples of their first triangle;
 // otherwise they are searched first, one by one. Exact: every bound is the
 // distance to a triangle of b, and the range holds every triangle within any
-// of the triangle's bounds.
+// of the triangle's bounds. A sample of a triangle that b has unmoved (same
+// connectivity, the same three corners) is at distance 0, not searched.
 OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib, const SamplingOptions& o,
                            bool shared, std::span<const Index> keys) {
   const std::size_t nv = a.points.size(), nf = a.triangles.size(), k = static_cast<std::size_t>(o.samples_per_face);
@@ -225,6 +226,10 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
       const std::size_t v = vertex_order.empty() ? i : vertex_order[i];
       if (!used[v]) continue;
       const double bound = shared ? (a.points[v] - b.points[v]).norm() * (1 + 1e-9) : INFINITY;
+      if (bound == 0) {  // b's own vertex: at distance 0, exactly
+        p.add(k == 0 ? vertex_area[v] : 0.0, 0.0);
+        continue;
+      }
       SurfacePoint sp = ib.closest(a.points[v], bound);
       if (!std::isfinite(sp.distance)) sp = ib.closest(a.points[v]);
       vertex_face[v] = sp.face;
@@ -269,6 +274,9 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
           const std::size_t f = face_at(i);
           const Triangle& t = a.triangles[f];
           const Vec3 &x = a.points[t[0]], &y = a.points[t[1]], &z = a.points[t[2]];
+          // b's same triangle, unmoved: each sample lies on it (distance 0; the
+          // search would find its coordinates' rounding, on a sliver more).
+          const bool unmoved = shared && x == b.points[t[0]] && y == b.points[t[1]] && z == b.points[t[2]];
           const double w = face_sample_weight(x, y, z, k);
           const std::size_t from = m;
           for (std::size_t j = 0; j < k; ++j, ++m)  // sample_surface's points
@@ -282,7 +290,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
             const Vec3& q = points[j];
             double d2;
             if (shared) {
-              d2 = squared_distance(b, static_cast<Index>(f), q);
+              d2 = unmoved ? 0.0 : squared_distance(b, static_cast<Index>(f), q);
             } else {
               d2 = squared_distance(b, vertex_face[t[0]], q);
               if (vertex_face[t[1]] != vertex_face[t[0]]) d2 = std::min(d2, squared_distance(b, vertex_face[t[1]], q));
@@ -294,6 +302,11 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
           g += (x + y + z) / 3;
         }
         g /= static_cast<double>(last - first);
+        // Every sample on b already: none is searched (nothing is nearer than 0).
+        if (std::all_of(best.begin(), best.begin() + m, [](double x) { return x == 0; })) {
+          for (std::size_t j = 0; j < m; ++j) p.add(weight[j], 0.0);
+          continue;
+        }
         double reach = 0;
         for (std::size_t j = 0; j < m; ++j) reach = std::max(reach, (points[j] - g).norm() + std::sqrt(best[j]));
         ib.triangles_near(g, reach * (1 + 1e-9), near);
@@ -304,6 +317,10 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
           // last one found, most often as near as its own.
           for (std::size_t j = 0; j < m; ++j) {
             double d2 = best[j];
+            if (d2 == 0) {
+              p.add(weight[j], 0.0);
+              continue;
+            }
             if (last_found != kNoFace) d2 = std::min(d2, squared_distance(b, last_found, points[j]));
             p.add(weight[j], std::min(d2, ib.closest_squared_distance(points[j], std::sqrt(d2) * (1 + 1e-9), &last_found)));
           }
@@ -321,6 +338,10 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
         }
         for (std::size_t j = 0; j < m; ++j) {
           double d2 = best[j], d = std::sqrt(d2);
+          if (d2 == 0) {
+            p.add(weight[j], 0.0);
+            continue;
+          }
           sphere_gaps(nn, cx.data(), cy.data(), cz.data(), radius.data(), points[j].x(), points[j].y(), points[j].z(),
                       d, gap.data());
           for (std::size_t i = 0; i < nn; ++i) {

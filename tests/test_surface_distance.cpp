@@ -106,6 +106,46 @@ TEST(SurfaceDistance, TheSameAsEverySampleSearchedAlone) {
     }
 }
 
+// Of the same triangles, what b leaves unmoved is at distance 0 exactly
+// (not searched; the search would find the samples' rounding, on slivers
+// 1e-9 and more), and what it moves is found as the search finds it.
+TEST(SurfaceDistance, UnmovedTrianglesAreAtZeroAndTheRestAsSearched) {
+  // A cone of 2,000 slivers around one vertex against itself: 0 exactly, each way.
+  Mesh cone;
+  constexpr int n = 2000;
+  constexpr double kPi = 3.14159265358979323846;
+  cone.points.push_back(Vec3(0, 0, 0.5));
+  for (int i = 0; i < n; ++i) cone.points.push_back(Vec3(std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n), 0));
+  for (int i = 0; i < n; ++i)
+    cone.triangles.push_back({0, static_cast<Index>(1 + i), static_cast<Index>(1 + (i + 1) % n)});
+  for (int k : {0, 10}) {
+    SamplingOptions so;
+    so.samples_per_face = k;
+    const SurfaceDistance self = surface_distance(cone, cone, so);
+    EXPECT_EQ(self.hausdorff, 0.0) << k;
+    EXPECT_EQ(self.ab.rms, 0.0) << k;
+    EXPECT_EQ(self.ba.mean, 0.0) << k;
+  }
+  // A torus with a third of its vertices moved: the maximum is the search's
+  // (the moved triangles' samples, searched as ever), the sums within rounding
+  // of every sample searched alone.
+  const Mesh a = test::torus(2.0, 0.7, 30, 14);
+  Mesh b = a;
+  for (Vec3& p : b.points)
+    if (p.x() > 1.0) p += Vec3(0.01 * std::sin(5 * p.y()), 0.0, 0.02 * std::cos(3 * p.y()));
+  SamplingOptions so;
+  so.samples_per_face = 4;
+  so.seed = 5;
+  const SurfaceDistance d = surface_distance(a, b, so);
+  const OneSidedDistance ab = one_sided_distance(sample_surface(a, so), SurfaceIndex(b));
+  const OneSidedDistance ba = one_sided_distance(sample_surface(b, so), SurfaceIndex(a));
+  EXPECT_GT(d.ab.hausdorff, 0.005);
+  EXPECT_EQ(d.ab.hausdorff, ab.hausdorff);
+  EXPECT_EQ(d.ba.hausdorff, ba.hausdorff);
+  EXPECT_NEAR(d.ab.rms, ab.rms, 1e-12 * ab.rms);
+  EXPECT_NEAR(d.ba.mean, ba.mean, 1e-12 * ba.mean);
+}
+
 TEST(SurfaceDistance, SurfacesFarApartAreSearchedSampleBySample) {
   // A fine plane against the same grid tilted and lifted by far more than its
   // triangles: the range around a triangle pair holds hundreds of triangles,
