@@ -1,7 +1,7 @@
 // libFuzzer target for the geometry: two small meshes made from the input
 // (vertex counts, coordinates from a few values or raw doubles, triangles
 // by index) go through compare(), the prepared reference, welding, the
-// surface distances and compare_pair with a held reference. Every outcome is a result with finite numbers or a
+// surface distances, compare_pair with a held reference, MSDM2 and FMPD. Every outcome is a result with finite numbers or a
 // tpdm::Error that is not internal.
 #include <fuzzer/FuzzedDataProvider.h>
 
@@ -85,6 +85,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(x.distances->rms);
     if (x.tpdm->tpdm != y.tpdm->tpdm || x.distances->rms != y.distances->rms || x.tpdm->ltpdm != y.tpdm->ltpdm)
       std::abort();
+  } catch (const tpdm::Error& e) {
+    if (e.code() == tpdm::ErrorCode::internal) std::abort();
+  }
+  try {
+    // MSDM2 (both directions, MEPP2's alone) and FMPD: finite, non-negative values.
+    tpdm::PairOptions po;
+    po.metrics = {tpdm::MetricKind::msdm2, tpdm::MetricKind::fmpd};
+    po.compare = o;
+    po.msdm2.both_directions = in.ConsumeBool();
+    const tpdm::PairResult x = tpdm::compare_pair(a, b, po);
+    check(x.msdm2->msdm2);
+    for (double v : x.msdm2->local) check(v);
+    if (po.msdm2.both_directions) {
+      check(x.msdm2->reverse);
+      check(x.msdm2->symmetric);
+      for (double v : x.msdm2->local_reverse) check(v);
+    }
+    check(x.fmpd->fmpd);
+    check(x.fmpd->unclamped);
+    for (double v : x.fmpd->local_reference) check(v);
+    for (double v : x.fmpd->local_distorted) check(v);
   } catch (const tpdm::Error& e) {
     if (e.code() == tpdm::ErrorCode::internal) std::abort();
   }
