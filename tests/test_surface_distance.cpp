@@ -107,8 +107,8 @@ TEST(SurfaceDistance, TheSameAsEverySampleSearchedAlone) {
 }
 
 // Of the same triangles, what b leaves unmoved is at distance 0 exactly
-// (not searched; the search would find the samples' rounding, on slivers
-// 1e-9 and more), and what it moves is found as the search finds it.
+// (not searched; the search would find the samples' rounding: 8e-12 on the
+// cone below, 6e-9 on one of 50,000 slivers), and what it moves is found as the search finds it.
 TEST(SurfaceDistance, UnmovedTrianglesAreAtZeroAndTheRestAsSearched) {
   // A cone of 2,000 slivers around one vertex against itself: 0 exactly, each way.
   Mesh cone;
