@@ -90,9 +90,10 @@ const Mesh& cleaned(const Mesh& in, Mesh& copy, const char* which, std::vector<s
 constexpr int kStages = 7;
 
 // Sec. 3.1: projection of the (used) reference vertices onto the distorted surface.
-// `index`: of the distorted mesh's triangles, or nullptr (built here).
+// `index`: of the distorted mesh's triangles, or nullptr (built here);
+// `dist_adj`: the distorted mesh's connectivity.
 SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
-                             const Mesh& distorted, const SurfaceIndex* index);
+                             const Mesh& distorted, const Adjacency& dist_adj, const SurfaceIndex* index);
 
 // `seconds`: the stages already timed (the reference's, the connectivity,
 // the matching when `matches` holds it already); `index` as match_vertices'.
@@ -289,6 +290,7 @@ CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const 
   report(o, "matching", 1);
   const auto tm = Clock::now();
   SurfacePoints matches = match_vertices(reference, referenced_vertices(reference), distorted,
+                                         shared ? ref_adj : dist_adj,
                                          &distorted == &distorted_in ? distorted_index : nullptr);
   const double matching_seconds = since(tm);
   const PreparedReference prepared(reference, std::move(ref_adj), o);
@@ -302,7 +304,7 @@ CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const 
 namespace {
 
 SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t> used,
-                             const Mesh& distorted, const SurfaceIndex* given) {
+                             const Mesh& distorted, const Adjacency& dist_adj, const SurfaceIndex* given) {
   std::optional<SurfaceIndex> own;
   const SurfaceIndex& index = given ? *given : own.emplace(distorted);
   // The distorted vertex of the same index, when there is one, bounds the
@@ -315,8 +317,9 @@ SurfacePoints match_vertices(const Mesh& reference, std::span<const std::uint8_t
     bound[v] = v < shared && dist_used[v] ? (reference.points[v] - distorted.points[v]).norm()
                                           : std::numeric_limits<double>::infinity();
   // A tie goes to the distorted vertex of the same index's triangles: an
-  // identical copy gives 0, also with coincident vertices.
-  return project_points(index, reference.points, used, bound, /*prefer_same_index=*/true);
+  // identical copy gives 0, also with coincident vertices. A vertex left
+  // where it was is matched among its own triangles, without a search.
+  return project_points(index, reference.points, used, bound, /*prefer_same_index=*/true, &dist_adj);
 }
 
 // The distorted mesh's side, with its connectivity; `matches` empty: not made yet.
@@ -340,7 +343,7 @@ CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& d
   auto t = Clock::now();
   if (matches.empty()) {
     report(o, "matching", 5);  // after the prepared reference: the distorted side's stage
-    matches = match_vertices(reference, prepared.used, distorted, index);
+    matches = match_vertices(reference, prepared.used, distorted, dist_adj, index);
     res.seconds.matching = since(t);
   }
 

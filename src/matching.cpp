@@ -233,6 +233,25 @@ double SurfaceIndex::search(const Vec3& p, double max_distance, Index prefer, Su
   return s.best_d2;
 }
 
+SurfacePoint SurfaceIndex::closest_among(const Vec3& p, std::span<const Index> faces, Index prefer) const {
+  QueryState s;
+  s.prefer = prefer;
+  s.best_has = false;
+  s.mesh = impl_->mesh;
+  s.first = impl_->first.data();
+  s.keys = impl_->keys.empty() ? nullptr : impl_->keys.data();
+  s.p = p;
+  s.inv_scale = impl_->inv_scale;
+  s.pad = 0;
+  s.best_d2 = std::numeric_limits<double>::infinity();
+  s.best.face = std::numeric_limits<Index>::max();
+  for (Index f : faces) consider(s, f);
+  if (s.best.face == std::numeric_limits<Index>::max()) return kNotProjected;
+  SurfacePoint out = s.best;
+  out.distance = std::sqrt(s.best_d2);
+  return out;
+}
+
 namespace {
 
 struct Collect {
@@ -292,9 +311,13 @@ SurfacePoints project_each(std::span<const Vec3> points, std::span<const std::ui
 
 SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
                              std::span<const std::uint8_t> active, std::span<const double> bounds,
-                             bool prefer_same_index) {
+                             bool prefer_same_index, const Adjacency* target) {
   return project_each(points, active, [&](std::size_t k) {
     const Index prefer = prefer_same_index ? static_cast<Index>(k) : kNoVertex;
+    if (target && prefer_same_index && bounds[k] == 0 && k + 1 < target->face_offset.size()) {
+      const SurfacePoint sp = index.closest_among(points[k], target->faces(prefer), prefer);
+      if (sp.distance == 0) return sp;
+    }
     // A little above the bound: the candidate that gave it must not be lost to rounding.
     const SurfacePoint sp = index.closest(points[k], bounds[k] * (1 + 1e-9), prefer);
     return std::isfinite(sp.distance) ? sp : index.closest(points[k], std::numeric_limits<double>::infinity(), prefer);

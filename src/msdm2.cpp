@@ -69,7 +69,7 @@ Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
   Msdm2Direction d;
   d.largest_side = largest_side(s.mesh);
   if (!(d.largest_side > 0)) throw Error(ErrorCode::bad_input, "MSDM2: the mesh is flat along every axis (no extent)");
-  const detail::Msdm2Match match = detail::msdm2_match(s.mesh, t.mesh, t.index(), o.barycentric);
+  const detail::Msdm2Match match = detail::msdm2_match(s.mesh, t.mesh, t.index(), o.barycentric, &t.adjacency());
   d.local.assign(n, 0.0);
   std::vector<double> curvature_radii, radii;
   for (int i = 0; i < o.scales; ++i) {

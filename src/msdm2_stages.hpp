@@ -47,7 +47,8 @@ struct Msdm2Match {
   std::vector<Index> face;
   std::vector<std::array<double, 3>> weight;
 };
-Msdm2Match msdm2_match(const Mesh& sampled, const Mesh& target, const SurfaceIndex& index, bool barycentric);
+Msdm2Match msdm2_match(const Mesh& sampled, const Mesh& target, const SurfaceIndex& index, bool barycentric,
+                       const Adjacency* target_adjacency = nullptr);
 
 // Adds to local[v], for each used vertex v of `sampled`, its score at each
 // scale i: (f1 + f2 + w f3) / (2 + w) from the Gaussian-weighted statistics

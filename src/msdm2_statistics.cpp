@@ -24,19 +24,21 @@ double heron(double a, double b, double c) {
 
 }  // namespace
 
-Msdm2Match msdm2_match(const Mesh& s, const Mesh& t, const SurfaceIndex& index, bool barycentric) {
+Msdm2Match msdm2_match(const Mesh& s, const Mesh& t, const SurfaceIndex& index, bool barycentric,
+                       const Adjacency* t_adj) {
   const std::size_t n = s.points.size();
   // With as many vertices, a tie goes to the triangles of the same vertex
   // (an identical copy, coincident vertices included, then gives 0), and
   // the distance to that vertex bounds the search (the same closest point:
-  // where no triangle lies within it, project_points searches without).
+  // where no triangle lies within it, project_points searches without); a
+  // vertex left where it was is matched among its own triangles (t_adj).
   const bool same = s.points.size() == t.points.size();
   std::vector<double> bound(n, std::numeric_limits<double>::infinity());
   if (same) {
 #pragma omp parallel for schedule(static)
     for (std::size_t v = 0; v < n; ++v) bound[v] = (s.points[v] - t.points[v]).norm();
   }
-  const SurfacePoints sp = project_points(index, s.points, {}, bound, same);
+  const SurfacePoints sp = project_points(index, s.points, {}, bound, same, same ? t_adj : nullptr);
   Msdm2Match m;
   m.nearest.resize(n);
   m.face.resize(n);

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "surfaces.hpp"
+#include "tpdm/adjacency.hpp"
 #include "tpdm/matching.hpp"
 #include <cmath>
 
@@ -109,6 +110,41 @@ TEST(Matching, DistanceBoundsGiveTheSameAnswer) {
     EXPECT_EQ(bounded[i].face, plain[i].face);
     EXPECT_EQ(bounded[i].distance, plain[i].distance);
     EXPECT_EQ(bounded[i].bary, plain[i].bary);
+  }
+}
+
+// A point left on its own vertex is matched among that vertex's triangles
+// without a search (project_points with the target's adjacency): the same
+// face, weights and distance as the search, ties (a coincident twin
+// component, tie keys) included.
+TEST(Matching, PointsOnTheirOwnVertexGetTheSearchsAnswer) {
+  const Mesh one = test::torus(2.0, 0.7, 30, 14);
+  Mesh m = one;  // a twin: every vertex has another at the same place
+  const Index n = static_cast<Index>(one.points.size());
+  m.points.insert(m.points.end(), one.points.begin(), one.points.end());
+  for (const Triangle& t : one.triangles) m.triangles.push_back({t[0] + n, t[1] + n, t[2] + n});
+  std::vector<Vec3> q = m.points;
+  std::vector<double> bounds(q.size(), 0.0);
+  for (std::size_t v = 0; v < q.size(); v += 3) {  // a third moved: searched
+    q[v] += Vec3(0.01, -0.02, 0.015);
+    bounds[v] = (q[v] - m.points[v]).norm();
+  }
+  const Adjacency adj = build_adjacency(m);
+  std::vector<Index> reversed(m.triangles.size());
+  for (std::size_t f = 0; f < reversed.size(); ++f) reversed[f] = static_cast<Index>(reversed.size() - 1 - f);
+  for (const std::vector<Index>& keys : {std::vector<Index>{}, reversed}) {
+    const SurfaceIndex index(m, keys);
+    const auto searched = project_points(index, q, {}, bounds, true);
+    const auto local = project_points(index, q, {}, bounds, true, &adj);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      EXPECT_EQ(local[i].face, searched[i].face) << i;
+      EXPECT_EQ(local[i].bary, searched[i].bary) << i;
+      EXPECT_EQ(local[i].distance, searched[i].distance) << i;
+    }
+    // An unmoved vertex lands on its own triangles, not its twin's.
+    const Triangle& t = m.triangles[local[n + 1].face];
+    EXPECT_TRUE(t[0] == n + 1 || t[1] == n + 1 || t[2] == n + 1);
+    EXPECT_EQ(local[n + 1].distance, 0.0);
   }
 }
 

@@ -18,6 +18,7 @@
 #include <span>
 #include <vector>
 
+#include "tpdm/adjacency.hpp"
 #include "tpdm/detail/first_touch.hpp"
 #include "tpdm/mesh.hpp"
 
@@ -69,6 +70,10 @@ class SurfaceIndex {
   // to `out` after clearing it; all of them for an infinite radius.
   void triangles_near(const Vec3& p, double radius, std::vector<Index>& out) const;
 
+  // closest's answer among `faces` alone (the same distances and ties), with
+  // no search; kNotProjected when faces is empty.
+  SurfacePoint closest_among(const Vec3& p, std::span<const Index> faces, Index prefer = kNoVertex) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
@@ -85,9 +90,13 @@ SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> po
 // The same, with a bound per point on its distance to the surface (any point
 // of the surface gives one): the search starts at that radius. The result is
 // the same as without bounds; only the search is shorter. With
-// prefer_same_index, point k prefers the triangles of vertex k on a tie.
+// prefer_same_index, point k prefers the triangles of vertex k on a tie;
+// then, given `target` (the adjacency of the index's mesh), a point at bound
+// 0 (on vertex k itself) takes the best of vertex k's triangles when that is
+// at distance 0: the search's answer (nothing is nearer, and a tie goes to
+// them), without the search.
 SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
                              std::span<const std::uint8_t> active, std::span<const double> bounds,
-                             bool prefer_same_index = false);
+                             bool prefer_same_index = false, const Adjacency* target = nullptr);
 
 }  // namespace tpdm
