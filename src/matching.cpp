@@ -34,6 +34,22 @@ struct SurfaceIndex::Impl {
   std::vector<Index> first;
   std::vector<Index> keys;  // ranks for ties (empty: the indices)
 
+  // A query's state (QueryState, below) before any candidate: point p, its
+  // tie preference, the squared distance to beat; the padding is the caller's.
+  template <class State>
+  void start(State& s, const Vec3& p, Index prefer, double best_d2) const {
+    s.prefer = prefer;
+    s.best_has = false;
+    s.mesh = mesh;
+    s.first = first.data();
+    s.keys = keys.empty() ? nullptr : keys.data();
+    s.p = p;
+    s.inv_scale = inv_scale;
+    s.pad = 0;
+    s.best_d2 = best_d2;
+    s.best.face = std::numeric_limits<Index>::max();
+  }
+
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
     if (device) rtcReleaseDevice(device);
@@ -200,18 +216,11 @@ double SurfaceIndex::closest_squared_distance(const Vec3& p, double max_distance
 
 double SurfaceIndex::search(const Vec3& p, double max_distance, Index prefer, SurfacePoint& out) const {
   QueryState s;
-  s.prefer = prefer;
-  s.best_has = false;
-  s.mesh = impl_->mesh;
-  s.first = impl_->first.data();
-  s.keys = impl_->keys.empty() ? nullptr : impl_->keys.data();
-  s.p = p;
-  s.inv_scale = impl_->inv_scale;
+  impl_->start(s, p, prefer,
+               std::isfinite(max_distance) ? max_distance * max_distance : std::numeric_limits<double>::infinity());
   const Vec3 q = (p - impl_->origin) * impl_->inv_scale;  // in the BVH's frame
   // float rounding of the boxes and of the query point: a few ulps of the coordinates
   s.pad = 1e-6 * (impl_->scale + q.cwiseAbs().maxCoeff()) + 1e-30;
-  s.best_d2 = std::isfinite(max_distance) ? max_distance * max_distance : std::numeric_limits<double>::infinity();
-  s.best.face = std::numeric_limits<Index>::max();
   if (!(q.cwiseAbs().maxCoeff() < 1e30)) {
     // Beyond float's range from the surface: every triangle, in order.
     for (Index f = 0; f < s.mesh->triangles.size(); ++f) consider(s, f);
@@ -235,16 +244,7 @@ double SurfaceIndex::search(const Vec3& p, double max_distance, Index prefer, Su
 
 SurfacePoint SurfaceIndex::closest_among(const Vec3& p, std::span<const Index> faces, Index prefer) const {
   QueryState s;
-  s.prefer = prefer;
-  s.best_has = false;
-  s.mesh = impl_->mesh;
-  s.first = impl_->first.data();
-  s.keys = impl_->keys.empty() ? nullptr : impl_->keys.data();
-  s.p = p;
-  s.inv_scale = impl_->inv_scale;
-  s.pad = 0;
-  s.best_d2 = std::numeric_limits<double>::infinity();
-  s.best.face = std::numeric_limits<Index>::max();
+  impl_->start(s, p, prefer, std::numeric_limits<double>::infinity());
   for (Index f : faces) consider(s, f);
   if (s.best.face == std::numeric_limits<Index>::max()) return kNotProjected;
   SurfacePoint out = s.best;

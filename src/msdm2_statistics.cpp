@@ -38,7 +38,7 @@ Msdm2Match msdm2_match(const Mesh& s, const Mesh& t, const SurfaceIndex& index, 
 #pragma omp parallel for schedule(static)
     for (std::size_t v = 0; v < n; ++v) bound[v] = (s.points[v] - t.points[v]).norm();
   }
-  const SurfacePoints sp = project_points(index, s.points, {}, bound, same, same ? t_adj : nullptr);
+  const SurfacePoints sp = project_points(index, s.points, {}, bound, same, t_adj);
   Msdm2Match m;
   m.nearest.resize(n);
   m.face.resize(n);
