@@ -58,6 +58,7 @@ add_library(tpdm
   src/unchanged_balls.cpp
   src/visit_order.cpp
   src/matching.cpp
+  src/box_tree.cpp
   src/roughness.cpp
   src/tensor_distance.cpp
   src/pooling.cpp

@@ -455,6 +455,22 @@ int main(int argc, char** argv) {
       rows.push_back({{"mesh", name}, {"vertices", m.points.size()}, {"ball", r.mean_ball_vertices},
                       {"read_seconds", read}, {"compare_seconds", c}, {"tpdm", r.tpdm}});
     }
+    // The cone against a copy with noise in random directions: Hausdorff and
+    // RMS search the fan of slivers for each sample, on oriented boxes
+    // (SurfaceIndex: on axis-aligned ones, 50 s at 50,000 triangles).
+    {
+      const Mesh m = parse_mesh(cone, MeshFormat::off, "hub.off");
+      NoiseOptions noise;
+      noise.direction = NoiseDirection::random;
+      const Mesh moved = add_noise(m, noise);
+      SurfaceDistance d;
+      const double s = timed([&] { d = surface_distance(m, moved); });
+      const bool oriented = SurfaceIndex(m).oriented();
+      std::printf("cone against a noisy copy: Hausdorff and RMS (%d samples per face) %.3f s, %s boxes\n",
+                  SamplingOptions{}.samples_per_face, s, oriented ? "oriented" : "axis-aligned");
+      report["hub_cone_distances"] = {{"seconds", s}, {"hausdorff", d.hausdorff}, {"rms", d.rms},
+                                      {"oriented_boxes", oriented}};
+    }
     report["hubs"] = rows;
   }
 

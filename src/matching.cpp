@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "box_tree.hpp"
 #include "closest_point.hpp"
 #include "visit_order.hpp"
 #include "tpdm/error.hpp"
@@ -33,6 +34,7 @@ struct SurfaceIndex::Impl {
   // (half the boxes); primitive q holds triangles first[q] .. first[q + 1) - 1.
   std::vector<Index> first;
   std::vector<Index> keys;  // ranks for ties (empty: the indices)
+  std::unique_ptr<detail::BoxTree> tree;  // oriented boxes (SearchBoxes), instead of the BVH
 
   // A query's state (QueryState, below) before any candidate: point p, its
   // tie preference, the squared distance to beat; the padding is the caller's.
@@ -125,13 +127,38 @@ void check_device(RTCDevice device, const char* what) {
                                          std::to_string(static_cast<int>(err)) + ")");
 }
 
+// How many triangles' axis-aligned boxes hold a point of the surface, on
+// average: the sum of the boxes' largest faces (about the surface each box
+// holds) over the triangles' area. About 1 to 3 for a mesh of well-shaped
+// triangles; a fan of n slivers, about n / 20.
+double triangles_per_box_point(const Mesh& mesh) {
+  const std::ptrdiff_t nf = static_cast<std::ptrdiff_t>(mesh.triangles.size());
+  double faces = 0, area = 0;
+#pragma omp parallel for schedule(static) reduction(+ : faces, area)
+  for (std::ptrdiff_t f = 0; f < nf; ++f) {
+    const Triangle& t = mesh.triangles[static_cast<std::size_t>(f)];
+    const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]];
+    const Vec3 e = a.cwiseMax(b).cwiseMax(c) - a.cwiseMin(b).cwiseMin(c);
+    faces += std::max({e[0] * e[1], e[1] * e[2], e[2] * e[0]});
+    area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return area > 0 ? faces / area : 0.0;  // (no area: nothing to overlap)
+}
+
 }  // namespace
 
-SurfaceIndex::SurfaceIndex(const Mesh& mesh, std::span<const Index> tie_keys) : impl_(std::make_unique<Impl>()) {
+SurfaceIndex::SurfaceIndex(const Mesh& mesh, std::span<const Index> tie_keys, SearchBoxes boxes)
+    : impl_(std::make_unique<Impl>()) {
   impl_->mesh = &mesh;
   if (!tie_keys.empty() && tie_keys.size() != mesh.triangles.size())
     throw Error(ErrorCode::internal, "surface index: tie keys do not match the triangles");
   impl_->keys.assign(tie_keys.begin(), tie_keys.end());
+  if (boxes == SearchBoxes::automatic)
+    boxes = triangles_per_box_point(mesh) > kOrientedBoxesPast ? SearchBoxes::oriented : SearchBoxes::axis_aligned;
+  if (boxes == SearchBoxes::oriented) {
+    impl_->tree = std::make_unique<detail::BoxTree>(mesh);
+    return;
+  }
   const std::string config = "threads=" + std::to_string(std::max(1, omp_get_max_threads()));
   impl_->device = rtcNewDevice(config.c_str());
   if (!impl_->device) throw Error(ErrorCode::internal, "cannot create an Embree device");
@@ -218,6 +245,12 @@ double SurfaceIndex::search(const Vec3& p, double max_distance, Index prefer, Su
   QueryState s;
   impl_->start(s, p, prefer,
                std::isfinite(max_distance) ? max_distance * max_distance : std::numeric_limits<double>::infinity());
+  if (impl_->tree) {
+    impl_->tree->nearest(p, s.best_d2, [&](Index f) { consider(s, f); });
+    if (s.best.face == std::numeric_limits<Index>::max()) return std::numeric_limits<double>::infinity();
+    out = s.best;
+    return s.best_d2;
+  }
   const Vec3 q = (p - impl_->origin) * impl_->inv_scale;  // in the BVH's frame
   // float rounding of the boxes and of the query point: a few ulps of the coordinates
   s.pad = 1e-6 * (impl_->scale + q.cwiseAbs().maxCoeff()) + 1e-30;
@@ -257,18 +290,31 @@ namespace {
 struct Collect {
   const Index* first;
   std::vector<Index>* out;
+  std::size_t limit;
 };
 
 bool collect_callback(RTCPointQueryFunctionArguments* args) {
   const auto* c = static_cast<const Collect*>(args->userPtr);
+  if (c->out->size() > c->limit) return false;
   for (Index f = c->first[args->primID]; f < c->first[args->primID + 1]; ++f) c->out->push_back(f);
-  return false;  // the radius stays
+  if (c->out->size() <= c->limit) return false;  // the radius stays
+  args->query->radius = 0;  // enough: only the boxes that hold the point are left to visit
+  return true;
 }
 
 }  // namespace
 
-void SurfaceIndex::triangles_near(const Vec3& p, double radius, std::vector<Index>& out) const {
+bool SurfaceIndex::oriented() const { return impl_->tree != nullptr; }
+
+void SurfaceIndex::triangles_near(const Vec3& p, double radius, std::vector<Index>& out, std::size_t limit) const {
   out.clear();
+  if (impl_->tree) {
+    impl_->tree->within(p, radius, [&](Index f) {
+      out.push_back(f);
+      return out.size() <= limit;
+    });
+    return;
+  }
   const Vec3 q = (p - impl_->origin) * impl_->inv_scale;
   if (!(q.cwiseAbs().maxCoeff() < 1e30) || !(radius * impl_->inv_scale < 1e30)) {
     for (Index f = 0; f < impl_->mesh->triangles.size(); ++f) out.push_back(f);
@@ -283,7 +329,7 @@ void SurfaceIndex::triangles_near(const Vec3& p, double radius, std::vector<Inde
   query.radius = static_cast<float>(radius * impl_->inv_scale * (1 + 1e-6) + pad);
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  Collect c{impl_->first.data(), &out};
+  Collect c{impl_->first.data(), &out, limit};
   rtcPointQuery(impl_->scene, &query, &context, collect_callback, &c);
 }
 

@@ -309,7 +309,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
         }
         double reach = 0;
         for (std::size_t j = 0; j < m; ++j) reach = std::max(reach, (points[j] - g).norm() + std::sqrt(best[j]));
-        ib.triangles_near(g, reach * (1 + 1e-9), near);
+        ib.triangles_near(g, reach * (1 + 1e-9), near, kPairCandidates);
         if (near.size() > kPairCandidates) {
           // Surfaces far apart (bounds large against the triangles): the
           // range around the pair holds too many; each sample is searched

@@ -75,6 +75,14 @@ Mesh cylinder(double R, double height, int around, int along) {
   return m;
 }
 
+Mesh fan(int n, double h) {
+  Mesh m;
+  m.points.emplace_back(0, 0, h);
+  for (int i = 0; i < n; ++i) m.points.emplace_back(std::cos(2 * pi * i / n), std::sin(2 * pi * i / n), 0);
+  for (int i = 0; i < n; ++i) m.triangles.push_back({0, static_cast<Index>(1 + i), static_cast<Index>(1 + (i + 1) % n)});
+  return m;
+}
+
 Mesh torus(double R, double r, int nu, int nv, double phase, double (*tube)(double u, double v)) {
   Mesh m;
   for (int j = 0; j < nv; ++j)

@@ -24,6 +24,11 @@ Mesh torus(double R, double r, int nu, int nv, double phase = 0.0, double (*tube
 // with a pole fan).
 Mesh hemisphere(double R, int n_lat, int n_lon);
 
+// A fan of n triangles around vertex 0 (the hub, at height h) to the unit
+// circle's n vertices in z = 0: a flat disk when h = 0, else a cone; n
+// slivers when n is large.
+Mesh fan(int n, double h);
+
 // Closest point on the torus surface, for checks of the directions.
 Vec3 torus_u_direction(const Vec3& p);  // along the ring (around z)
 

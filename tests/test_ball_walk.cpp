@@ -130,15 +130,10 @@ TEST(BallWalk, ConvexRoofHasPositiveDihedralAngle) {
 
 namespace {
 
-// A fan of n triangles around a hub at height h over the unit circle (a
-// plane when h = 0, z = 0 exactly); `lift` raises rim vertex 1 by that much.
+// test::fan, rim vertex 1 raised by `lift`.
 Mesh fan(int n, double h, double lift = 0) {
-  Mesh m;
-  m.points.push_back({0, 0, h});
-  for (int k = 0; k < n; ++k)
-    m.points.push_back({std::cos(2 * std::numbers::pi * k / n), std::sin(2 * std::numbers::pi * k / n), k == 1 ? lift : 0});
-  for (int k = 0; k < n; ++k)
-    m.triangles.push_back({0, static_cast<Index>(1 + k), static_cast<Index>(1 + (k + 1) % n)});
+  Mesh m = test::fan(n, h);
+  m.points[2].z() = lift;
   return m;
 }
 

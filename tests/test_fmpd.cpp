@@ -30,17 +30,11 @@ Mesh moved(Mesh m, double scale) {
   return m;
 }
 
-// n triangles around vertex 0 (the hub, at height h) to a circle of n
-// vertices; `flip` reverses triangle 0, `drop` leaves triangle 0 out.
-Mesh fan(int n, double h, bool flip = false, bool drop = false) {
-  Mesh m;
-  m.points.push_back(Vec3(0, 0, h));
-  for (int i = 0; i < n; ++i) m.points.push_back(Vec3(std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n), 0));
-  for (int i = 0; i < n; ++i) {
-    const Index a = static_cast<Index>(1 + i), b = static_cast<Index>(1 + (i + 1) % n);
-    if (i == 0 && drop) continue;
-    m.triangles.push_back(i == 0 && flip ? Triangle{0, b, a} : Triangle{0, a, b});
-  }
+// test::fan with triangle 0 reversed (`flip`) or left out (`drop`).
+Mesh fan_without(int n, double h, bool flip, bool drop) {
+  Mesh m = test::fan(n, h);
+  if (flip) std::swap(m.triangles[0][1], m.triangles[0][2]);
+  if (drop) m.triangles.erase(m.triangles.begin());
   return m;
 }
 
@@ -84,9 +78,9 @@ TEST(Fmpd, BorderOfAVertexOfAnyValenceAsTheMatlabCodeDecidesIt) {
     EXPECT_NEAR(cone.gaussian[0], 2 * kPi - n * apex, kTol) << n;
     EXPECT_GT(cone.gaussian[0], 0.0) << n;
     // One triangle left out: the hub is on the border.
-    EXPECT_NEAR(fmpd_roughness(fan(n, 0.0, false, true)).gaussian[0], kPi - (n - 1) * step, kTol) << n;
+    EXPECT_NEAR(fmpd_roughness(fan_without(n, 0.0, false, true)).gaussian[0], kPi - (n - 1) * step, kTol) << n;
     // One triangle reversed: its two edges at the hub have no reverse, a border too.
-    EXPECT_NEAR(fmpd_roughness(fan(n, 0.0, true)).gaussian[0], kPi - n * step, kTol) << n;
+    EXPECT_NEAR(fmpd_roughness(fan_without(n, 0.0, true, false)).gaussian[0], kPi - n * step, kTol) << n;
     // The rim is a border everywhere: pi minus its two corners.
     const FmpdRoughness disk = fmpd_roughness(fan(n, 0.0));
     EXPECT_NEAR(disk.gaussian[1], kPi - (kPi - step), kTol) << n;

@@ -1,6 +1,8 @@
 // Closest-point projection against brute force.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <random>
 
@@ -30,7 +32,8 @@ TEST(Matching, ClosestPointOnTriangleRegions) {
 
 // The index pairs consecutive triangles that share an edge: the torus as
 // generated (pairs), its triangles shuffled (hardly any), and each triangle
-// after a degenerate one that shares a single corner twice (never a pair).
+// after a degenerate one that shares a single corner twice (never a pair);
+// the same with oriented boxes (which the soup's needles get by default).
 TEST(Matching, AgreesWithBruteForce) {
   const Mesh torus = test::torus(2.0, 0.7, 40, 20);
   Mesh shuffled = torus;
@@ -43,29 +46,30 @@ TEST(Matching, AgreesWithBruteForce) {
     soup.triangles.push_back(t);
   }
   std::uniform_real_distribution<double> u(-3.5, 3.5);
-  for (const Mesh* m : {&torus, static_cast<const Mesh*>(&shuffled), static_cast<const Mesh*>(&soup)}) {
-    const SurfaceIndex index(*m);
-    for (int q = 0; q < 1000; ++q) {
-      const Vec3 p(u(rng), u(rng), 0.4 * u(rng));
-      double best = std::numeric_limits<double>::infinity();
-      Index best_face = 0;
-      for (Index f = 0; f < m->triangles.size(); ++f) {
-        std::array<double, 3> w;
-        const auto& t = m->triangles[f];
-        const double d2 = closest_point_on_triangle(p, m->points[t[0]], m->points[t[1]], m->points[t[2]], w);
-        if (d2 < best) {
-          best = d2;
-          best_face = f;
+  for (const Mesh* m : {&torus, static_cast<const Mesh*>(&shuffled), static_cast<const Mesh*>(&soup)})
+    for (const SearchBoxes boxes : {SearchBoxes::axis_aligned, SearchBoxes::oriented}) {
+      const SurfaceIndex index(*m, {}, boxes);
+      for (int q = 0; q < 1000; ++q) {
+        const Vec3 p(u(rng), u(rng), 0.4 * u(rng));
+        double best = std::numeric_limits<double>::infinity();
+        Index best_face = 0;
+        for (Index f = 0; f < m->triangles.size(); ++f) {
+          std::array<double, 3> w;
+          const auto& t = m->triangles[f];
+          const double d2 = closest_point_on_triangle(p, m->points[t[0]], m->points[t[1]], m->points[t[2]], w);
+          if (d2 < best) {
+            best = d2;
+            best_face = f;
+          }
         }
+        const SurfacePoint sp = index.closest(p);
+        EXPECT_EQ(sp.distance, std::sqrt(best)) << "query " << q;
+        EXPECT_EQ(sp.face, best_face) << "query " << q;  // ties go to the smaller index, like the loop
+        const auto& t = m->triangles[sp.face];
+        const Vec3 x = sp.bary[0] * m->points[t[0]] + sp.bary[1] * m->points[t[1]] + sp.bary[2] * m->points[t[2]];
+        EXPECT_NEAR((x - p).norm(), sp.distance, 1e-12);
       }
-      const SurfacePoint sp = index.closest(p);
-      EXPECT_EQ(sp.distance, std::sqrt(best)) << "query " << q;
-      EXPECT_EQ(sp.face, best_face) << "query " << q;  // ties go to the smaller index, like the loop
-      const auto& t = m->triangles[sp.face];
-      const Vec3 x = sp.bary[0] * m->points[t[0]] + sp.bary[1] * m->points[t[1]] + sp.bary[2] * m->points[t[2]];
-      EXPECT_NEAR((x - p).norm(), sp.distance, 1e-12);
     }
-  }
 }
 
 TEST(Matching, VerticesProjectOntoThemselvesExactly) {
@@ -165,5 +169,102 @@ TEST(Matching, ClosestSquaredDistanceIsTheSquareOfTheClosestPoints) {
     Index untouched = 7;
     EXPECT_TRUE(std::isinf(index.closest_squared_distance(p, 0.5 * sp.distance, &untouched)));
     EXPECT_EQ(untouched, 7u);
+  }
+}
+
+namespace {
+
+// The cylinder of test::surfaces with one row, 48 around (96 slivers 40 times
+// as long as wide), along the diagonal (1, 1, 1): every sliver's axis-aligned
+// box holds most of the cylinder.
+Mesh diagonal_cylinder() {
+  Mesh m = test::cylinder(0.1, 4.0, 48, 1);
+  const Eigen::Matrix3d r = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), Vec3(1, 1, 1)).toRotationMatrix();
+  for (Vec3& p : m.points) p = r * p;
+  return m;
+}
+
+}  // namespace
+
+TEST(Matching, AutomaticBoxesAreOrientedForSliversAlone) {
+  EXPECT_TRUE(SurfaceIndex(test::fan(3000, 0.5)).oriented());
+  EXPECT_TRUE(SurfaceIndex(diagonal_cylinder()).oriented());
+  EXPECT_FALSE(SurfaceIndex(test::fan(24, 0.5)).oriented());  // 24 triangles of a hub: well shaped enough
+  EXPECT_FALSE(SurfaceIndex(test::torus(2.0, 0.7, 40, 20)).oriented());
+  EXPECT_FALSE(SurfaceIndex(test::icosphere(1.0, 3)).oriented());
+  EXPECT_FALSE(SurfaceIndex(test::cylinder(0.1, 4.0, 48, 60)).oriented());
+  EXPECT_FALSE(SurfaceIndex(Mesh{}).oriented());
+  EXPECT_TRUE(SurfaceIndex(test::torus(2.0, 0.7, 40, 20), {}, SearchBoxes::oriented).oriented());
+  EXPECT_FALSE(SurfaceIndex(test::fan(3000, 0.5), {}, SearchBoxes::axis_aligned).oriented());
+}
+
+// Oriented boxes give the search's answer: the same face, weights and
+// distance as the axis-aligned boxes for points near the surface and far
+// from it, with and without bounds, tie preferences (a coincident twin) and
+// tie keys; triangles_near holds every triangle within its radius.
+TEST(Matching, OrientedBoxesGiveTheAxisAlignedAnswer) {
+  Mesh twin = test::torus(2.0, 0.7, 24, 12);
+  const Index n = static_cast<Index>(twin.points.size());
+  const std::size_t nf = twin.triangles.size();
+  twin.points.insert(twin.points.end(), twin.points.begin(), twin.points.end());
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Triangle t = twin.triangles[f];
+    twin.triangles.push_back({t[0] + n, t[1] + n, t[2] + n});
+  }
+  const Mesh meshes[] = {test::fan(2000, 0.5), diagonal_cylinder(), twin};
+  std::mt19937 rng(9);
+  for (const Mesh& m : meshes) {
+    std::vector<Index> reversed(m.triangles.size());
+    for (std::size_t f = 0; f < reversed.size(); ++f) reversed[f] = static_cast<Index>(reversed.size() - 1 - f);
+    Vec3 lo = m.points[0], hi = m.points[0];
+    for (const Vec3& p : m.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const double size = (hi - lo).norm();
+    std::uniform_real_distribution<double> near(-0.003 * size, 0.003 * size), any(-0.7 * size, 0.7 * size);
+    for (const std::vector<Index>& keys : {std::vector<Index>{}, reversed}) {
+      const SurfaceIndex aligned(m, keys, SearchBoxes::axis_aligned), oriented(m, keys, SearchBoxes::oriented);
+      ASSERT_TRUE(oriented.oriented());
+      ASSERT_FALSE(aligned.oriented());
+      for (std::size_t v = 0; v < m.points.size(); v += 3) {
+        const Vec3 moved = m.points[v] + Vec3(near(rng), near(rng), near(rng));
+        const Vec3 far = 0.5 * (lo + hi) + Vec3(any(rng), any(rng), any(rng));
+        const Index prefer = static_cast<Index>(v);
+        for (const Vec3& p : {m.points[v], moved, far}) {
+          const double bound = (p - m.points[v]).norm() * (1 + 1e-9);
+          for (const double b : {std::numeric_limits<double>::infinity(), bound, 0.5 * bound})
+            for (const Index pref : {kNoVertex, prefer}) {
+              const SurfacePoint x = aligned.closest(p, b, pref), y = oriented.closest(p, b, pref);
+              ASSERT_EQ(x.face, y.face) << v;
+              ASSERT_EQ(x.bary, y.bary) << v;
+              ASSERT_EQ(x.distance, y.distance) << v;
+            }
+        }
+      }
+      // Every triangle within the radius is in triangles_near; a limit stops it past that many.
+      std::vector<Index> out, all;
+      std::uniform_real_distribution<double> radius(0, 0.2 * size);
+      for (int q = 0; q < 40; ++q) {
+        const Vec3 p = m.points[rng() % m.points.size()] + Vec3(near(rng), near(rng), near(rng));
+        const double r = radius(rng);
+        for (const SurfaceIndex* index : {&aligned, &oriented}) {
+          index->triangles_near(p, r, all);
+          std::vector<std::uint8_t> in(m.triangles.size(), 0);
+          for (Index f : all) in[f] = 1;
+          for (Index f = 0; f < m.triangles.size(); ++f) {
+            const Triangle& t = m.triangles[f];
+            std::array<double, 3> w;
+            if (closest_point_on_triangle(p, m.points[t[0]], m.points[t[1]], m.points[t[2]], w) <= r * r)
+              ASSERT_TRUE(in[f]) << q << " " << f;
+          }
+          index->triangles_near(p, r, out, 10);
+          if (all.size() > 10) {
+            EXPECT_GT(out.size(), 10u);
+            EXPECT_LE(out.size(), 12u);  // at most one box's triangles past it
+          } else {
+            EXPECT_EQ(out.size(), all.size());
+          }
+          EXPECT_LE(out.size(), all.size());
+        }
+      }
+    }
   }
 }

@@ -111,13 +111,7 @@ TEST(SurfaceDistance, TheSameAsEverySampleSearchedAlone) {
 // cone below, 6e-9 on one of 50,000 slivers), and what it moves is found as the search finds it.
 TEST(SurfaceDistance, UnmovedTrianglesAreAtZeroAndTheRestAsSearched) {
   // A cone of 2,000 slivers around one vertex against itself: 0 exactly, each way.
-  Mesh cone;
-  constexpr int n = 2000;
-  constexpr double kPi = 3.14159265358979323846;
-  cone.points.push_back(Vec3(0, 0, 0.5));
-  for (int i = 0; i < n; ++i) cone.points.push_back(Vec3(std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n), 0));
-  for (int i = 0; i < n; ++i)
-    cone.triangles.push_back({0, static_cast<Index>(1 + i), static_cast<Index>(1 + (i + 1) % n)});
+  const Mesh cone = test::fan(2000, 0.5);
   for (int k : {0, 10}) {
     SamplingOptions so;
     so.samples_per_face = k;
@@ -140,6 +134,28 @@ TEST(SurfaceDistance, UnmovedTrianglesAreAtZeroAndTheRestAsSearched) {
   const OneSidedDistance ab = one_sided_distance(sample_surface(a, so), SurfaceIndex(b));
   const OneSidedDistance ba = one_sided_distance(sample_surface(b, so), SurfaceIndex(a));
   EXPECT_GT(d.ab.hausdorff, 0.005);
+  EXPECT_EQ(d.ab.hausdorff, ab.hausdorff);
+  EXPECT_EQ(d.ba.hausdorff, ba.hausdorff);
+  EXPECT_NEAR(d.ab.rms, ab.rms, 1e-12 * ab.rms);
+  EXPECT_NEAR(d.ba.mean, ba.mean, 1e-12 * ba.mean);
+}
+
+TEST(SurfaceDistance, SliversAgainstAMovedCopyAsTheAxisAlignedSearchFindsThem) {
+  // A cone of 3,000 slivers around one vertex against a copy whose vertices
+  // moved by up to 0.004 (30 times the rim's spacing): the index of oriented
+  // boxes that surface_distance takes for slivers finds every sample's
+  // distance as the axis-aligned search does, the maximum bit for bit.
+  const Mesh a = test::fan(3000, 0.5);
+  Mesh b = a;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.002, 0.002);
+  for (Vec3& p : b.points) p += Vec3(u(rng), u(rng), u(rng));
+  SamplingOptions so;
+  so.samples_per_face = 3;
+  const SurfaceDistance d = surface_distance(a, b, so);
+  const OneSidedDistance ab = one_sided_distance(sample_surface(a, so), SurfaceIndex(b, {}, SearchBoxes::axis_aligned));
+  const OneSidedDistance ba = one_sided_distance(sample_surface(b, so), SurfaceIndex(a, {}, SearchBoxes::axis_aligned));
+  EXPECT_GT(d.ab.hausdorff, 0.001);
   EXPECT_EQ(d.ab.hausdorff, ab.hausdorff);
   EXPECT_EQ(d.ba.hausdorff, ba.hausdorff);
   EXPECT_NEAR(d.ab.rms, ab.rms, 1e-12 * ab.rms);
@@ -171,11 +187,16 @@ TEST(SurfaceDistance, SameBitsForAnyThreadCount) {
   NoiseOptions noise;
   noise.amplitude = 0.01;
   const Mesh b = add_noise(a, noise), c = test::torus(2.0, 0.7, 41, 19, 0.2);
-  for (const Mesh* other : {&b, &c}) {
+  // And a fan of slivers (oriented boxes, their tree built in parallel) against a noisy copy.
+  const Mesh fan = test::fan(12000, 0.5);
+  noise.direction = NoiseDirection::random;
+  noise.amplitude = 0.001;
+  const Mesh fan_moved = add_noise(fan, noise);
+  for (const auto& [one, other] : {std::pair{&a, &b}, std::pair{&a, &c}, std::pair{&fan, &fan_moved}}) {
     std::vector<SurfaceDistance> runs;
     for (int threads : {1, 2, 3}) {
       set_thread_count(threads);
-      runs.push_back(surface_distance(a, *other));
+      runs.push_back(surface_distance(*one, *other));
     }
     set_thread_count(0);
     for (const SurfaceDistance& r : runs) {

@@ -3,7 +3,8 @@
 // projection and its barycentric coordinates give eq. 2.
 //
 // The search runs on an Embree BVH over pairs of consecutive triangles that
-// share an edge (float boxes, conservatively padded); every
+// share an edge (float boxes, conservatively padded), or on a tree of
+// oriented boxes where the triangles are slivers (SearchBoxes); every
 // candidate's distance is computed in double precision, and ties go to the
 // triangle of smaller index, so the answer is exact and does not depend on
 // the BVH or the thread count. A tie may first prefer the triangles of a given
@@ -42,12 +43,24 @@ using SurfacePoints = FirstTouchVector<SurfacePoint>;
 double closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
                                  std::array<double, 3>& bary);
 
+// The bounding boxes of a SurfaceIndex. Axis-aligned boxes (Embree's BVH)
+// are the fastest where each triangle's box holds little more than the
+// triangle; slivers that lie across the axes (a fan around a vertex of high
+// valence, the long sides of a cylinder off the axes) have boxes that overlap
+// by far more, and every query would test a share of all of them: oriented
+// boxes (their own tree) follow them. `automatic` takes oriented boxes where
+// the axis-aligned ones would hold more than kOrientedBoxesPast triangles per
+// point of the surface, on average. The answers are the same either way.
+enum class SearchBoxes { automatic, axis_aligned, oriented };
+inline constexpr double kOrientedBoxesPast = 16;
+
 // A closest-point index over the triangles of a mesh. The mesh must outlive it.
 class SurfaceIndex {
  public:
   // `tie_keys` (empty: the triangles' indices): each triangle's rank among
   // triangles at the same distance (a renumbered mesh's file order).
-  explicit SurfaceIndex(const Mesh& mesh, std::span<const Index> tie_keys = {});
+  explicit SurfaceIndex(const Mesh& mesh, std::span<const Index> tie_keys = {},
+                        SearchBoxes boxes = SearchBoxes::automatic);
   ~SurfaceIndex();
   SurfaceIndex(const SurfaceIndex&) = delete;
   SurfaceIndex& operator=(const SurfaceIndex&) = delete;
@@ -67,8 +80,13 @@ class SurfaceIndex {
 
   // Every triangle that may come within `radius` of p (a superset: those
   // whose bounding box does, and the triangles paired with them), appended
-  // to `out` after clearing it; all of them for an infinite radius.
-  void triangles_near(const Vec3& p, double radius, std::vector<Index>& out) const;
+  // to `out` after clearing it; all of them for an infinite radius. The
+  // search stops once `out` holds more than `limit` (then incomplete).
+  void triangles_near(const Vec3& p, double radius, std::vector<Index>& out,
+                      std::size_t limit = std::numeric_limits<std::size_t>::max()) const;
+
+  // Whether the index holds oriented boxes (SearchBoxes).
+  bool oriented() const;
 
   // closest's answer among `faces` alone (the same distances and ties), with
   // no search; kNotProjected when faces is empty.
