@@ -539,6 +539,16 @@ int main(int argc, char** argv) {
                       {"samples_each_way", sd.ab.samples}, {"hausdorff", sd.hausdorff}, {"rms", sd.rms}});
     }
     report["distances"] = rows;
+    // Surfaces far apart (a pair not aligned: the copy moved by 100
+    // diagonals): every triangle lies within each sample's first bound.
+    const Mesh ref = bench::bumpy_torus_of_size(50000);
+    Mesh far = with_noise(ref);
+    const double shift = 100 * bounding_box(ref).diagonal();
+    for (Vec3& p : far.points) p.x() += shift;
+    SurfaceDistance sd;
+    const double s = timed([&] { sd = surface_distance(ref, far); });
+    std::printf("%zu vertices against a copy 100 diagonals away: %.3f s\n", ref.points.size(), s);
+    report["distances_far_apart"] = {{"vertices", ref.points.size()}, {"seconds", s}, {"hausdorff", sd.hausdorff}};
   }
 
   // 9. Many pairs (issue 17): a pair's cost with the reference prepared once
