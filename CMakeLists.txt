@@ -54,6 +54,7 @@ add_library(tpdm
   src/adjacency.cpp
   src/ball_geometry.cpp
   src/ball_walk.cpp
+  src/ball_share.cpp
   src/curvature_tensor.cpp
   src/unchanged_balls.cpp
   src/visit_order.cpp

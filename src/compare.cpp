@@ -18,6 +18,7 @@
 #include "tpdm/roughness.hpp"
 #include "tpdm/statistics.hpp"
 #include "tpdm/tensor_distance.hpp"
+#include "ball_share.hpp"
 #include "scaling.hpp"
 #include "unchanged_balls.hpp"
 
@@ -147,6 +148,10 @@ void PreparedReference::finish() {
 
   // Eq. 1, with the radius of the reference (Sec. 3.2).
   radius = o.radius_ratio * box_diagonal(reference, o.box);
+  if (auto w = detail::check_ball_share(reference, adjacency, radius, "reference mesh: a curvature ball",
+                                        "leave out what lies far from the rest, or take a smaller --radius-ratio");
+      !w.empty())
+    warnings.push_back(w);
   report(o, "curvature of the reference", 2);
   auto t = Clock::now();
   field = curvature_tensors(reference, adjacency, radius, CurvatureOptions{o.compensate_borders});

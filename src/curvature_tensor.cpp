@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ball_share.hpp"
 #include "ball_walk.hpp"
 #include "clones.hpp"
 #include "ordered_sum.hpp"
@@ -173,6 +174,10 @@ CurvatureField field_of(const Mesh& mesh, const Adjacency& adj, double radius, c
   if (nv >= (std::size_t{1} << 31)) throw Error(ErrorCode::bad_input, "meshes of 2^31 vertices or more are not supported");
   const bool reuse = known && unchanged.size() == nv && known->size() == nv;
   if (reuse && std::all_of(unchanged.begin(), unchanged.end(), [](std::uint8_t u) { return u != 0; })) return *known;
+  // Balls that hold most of the mesh, where their walks would take hours: refused (ball_share.hpp).
+  if (renumber)
+    detail::check_ball_share(mesh, adj, radius, "a curvature ball",
+                             "leave out what lies far from the rest, or take a smaller radius (--radius-ratio)");
   // Vertices listed in no local order: the walks on a renumbered copy (visit_order.hpp).
   if (renumber && !detail::vertex_order_is_local(mesh)) {
     const detail::Renumbered r = detail::renumbered(mesh, detail::breadth_first_order(adj));

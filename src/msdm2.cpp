@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 
+#include "ball_share.hpp"
 #include "msdm2_stages.hpp"
 #include "ordered_sum.hpp"
 #include "pair_structures.hpp"
@@ -64,18 +65,39 @@ struct Prepared {
   }
 };
 
+// The radii of the sampled mesh's scales: the curvature's, and the statistics' (neighbourhoods).
+struct Scales {
+  double largest_side;
+  std::vector<double> curvature_radii, radii;
+};
+
+Scales scales_of(const Mesh& mesh, const Msdm2Options& o) {
+  Scales r;
+  r.largest_side = largest_side(mesh);
+  if (!(r.largest_side > 0)) throw Error(ErrorCode::bad_input, "MSDM2: the mesh is flat along every axis (no extent)");
+  for (int i = 0; i < o.scales; ++i) {
+    r.curvature_radii.push_back((o.radius_first + o.radius_step * i) * r.largest_side);
+    r.radii.push_back(o.neighbourhood_factor * r.curvature_radii.back());
+  }
+  return r;
+}
+
+// Neighbourhoods that hold most of the sampled mesh: an error, before any
+// work, where their walks would take hours (ball_share.hpp).
+void check_neighbourhoods(Prepared& s, const Msdm2Options& o, const char* which) {
+  detail::check_ball_share(s.mesh, s.adjacency(), scales_of(s.mesh, o).radii.back(),
+                           std::string("MSDM2: a neighbourhood of the ") + which + " mesh",
+                           "leave out what lies far from the rest, or take a smaller --msdm2-radius");
+}
+
 Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
   const std::size_t n = s.mesh.points.size();
   Msdm2Direction d;
-  d.largest_side = largest_side(s.mesh);
-  if (!(d.largest_side > 0)) throw Error(ErrorCode::bad_input, "MSDM2: the mesh is flat along every axis (no extent)");
+  const Scales scales = scales_of(s.mesh, o);
+  d.largest_side = scales.largest_side;
+  const std::vector<double>&curvature_radii = scales.curvature_radii, &radii = scales.radii;
   const detail::Msdm2Match match = detail::msdm2_match(s.mesh, t.mesh, t.index(), o.barycentric, &t.adjacency());
   d.local.assign(n, 0.0);
-  std::vector<double> curvature_radii, radii;
-  for (int i = 0; i < o.scales; ++i) {
-    curvature_radii.push_back((o.radius_first + o.radius_step * i) * d.largest_side);
-    radii.push_back(o.neighbourhood_factor * curvature_radii.back());
-  }
   // Of the same triangles, a ball that no moved vertex reaches is the same
   // on both meshes (src/unchanged_balls.hpp): the sampled mesh takes the
   // target's curvature there.
@@ -131,6 +153,7 @@ Msdm2Direction msdm2_direction(const Mesh& sampled, const Mesh& target, const Ms
   check_meshes(sampled, target);
   detail::PairStructures structures(sampled, target);
   Prepared s(sampled, structures), t(target, structures);
+  check_neighbourhoods(s, o, "sampled");
   return direction(s, t, o);
 }
 
@@ -147,6 +170,8 @@ Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Optio
   if (!shared || !shared->holds(reference) || !shared->holds(distorted))
     own = std::make_unique<PairStructures>(reference, distorted), shared = own.get();
   Prepared r(reference, *shared), d(distorted, *shared);
+  check_neighbourhoods(d, o, "distorted");
+  if (o.both_directions) check_neighbourhoods(r, o, "reference");
   Msdm2Direction forward = direction(d, r, o);
   Msdm2Result out;
   out.msdm2 = forward.msdm2;

@@ -83,6 +83,13 @@ Mesh fan(int n, double h) {
   return m;
 }
 
+Mesh with_far_triangle(Mesh m, double x) {
+  const Index n = static_cast<Index>(m.points.size());
+  m.points.insert(m.points.end(), {Vec3(x, 0, 0), Vec3(x, 0.01, 0), Vec3(x, 0, 0.01)});
+  m.triangles.push_back({n, n + 1, n + 2});
+  return m;
+}
+
 Mesh torus(double R, double r, int nu, int nv, double phase, double (*tube)(double u, double v)) {
   Mesh m;
   for (int j = 0; j < nv; ++j)

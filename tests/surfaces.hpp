@@ -29,6 +29,10 @@ Mesh hemisphere(double R, int n_lat, int n_lon);
 // slivers when n is large.
 Mesh fan(int n, double h);
 
+// `m` with one more triangle, of side 0.01, at (x, 0, 0): a stray part far
+// from the rest (a scan's), which makes the box far larger than the surface.
+Mesh with_far_triangle(Mesh m, double x);
+
 // Closest point on the torus surface, for checks of the directions.
 Vec3 torus_u_direction(const Vec3& p);  // along the ring (around z)
 

@@ -164,6 +164,32 @@ TEST(Compare, WarnsWhenTheMeshesAreNotAligned) {
   EXPECT_FALSE(alignment_warning(ref, transformed(ref, s)).empty());
 }
 
+TEST(Compare, BallsThatHoldMostOfTheMeshAreReportedAndRefusedPastHours) {
+  // A sphere of 642 vertices with a triangle 1,000 radii away: the ball
+  // (0.005 of the diagonal, 5 radii) holds the whole sphere, a warning.
+  const Mesh sphere = icosphere(1.0, 3), stray = with_far_triangle(sphere, 1000);
+  auto ball_warning = [](const CompareResult& r) {
+    return std::count_if(r.warnings.begin(), r.warnings.end(),
+                         [](const std::string& w) { return w.find("a curvature ball") != std::string::npos; });
+  };
+  EXPECT_EQ(ball_warning(compare(stray, stray)), 1);
+  EXPECT_EQ(ball_warning(compare(sphere, sphere)), 0);
+  // A torus of 360,000 vertices so: its walks would visit 1.3e11 vertices,
+  // refused before the first (bad input; a walk begun fails the test at once).
+  const Mesh big = with_far_triangle(torus(2.0, 0.7, 600, 600), 4000);
+  CompareOptions o;
+  o.progress = [](const char* stage, int, int) {
+    if (std::string(stage).find("curvature") != std::string::npos) throw std::logic_error("the walks began");
+  };
+  try {
+    compare(big, big, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::bad_input);
+    EXPECT_NE(std::string(e.what()).find("hours"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Compare, RejectsInvalidOptions) {
   CompareOptions o;
   o.radius_ratio = 0;

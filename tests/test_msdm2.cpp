@@ -445,3 +445,23 @@ TEST(Msdm2, CurvatureEigenvaluesAsAccurateAsEigensClosedForm) {
   EXPECT_EQ(out[tensors.size() - 2], 0.0);
   EXPECT_EQ(out[tensors.size() - 1], 5.0 + 2.0);  // a diagonal tensor: its diagonal, exactly
 }
+
+TEST(Msdm2, NeighbourhoodsThatHoldMostOfTheMeshAreRefusedBeforeTheWork) {
+  // A torus of 360,000 vertices with a triangle far away: each neighbourhood
+  // (0.02 of the box's largest side) holds the whole torus; refused (bad
+  // input) in either direction, the other mesh clean.
+  const Mesh clean = torus(2.0, 0.7, 600, 600), stray = with_far_triangle(clean, 4000);
+  for (const auto& [reference, distorted] : {std::pair{&clean, &stray}, std::pair{&stray, &clean}}) {
+    try {
+      msdm2(*reference, *distorted);
+      FAIL() << "no error";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::bad_input);
+      EXPECT_NE(std::string(e.what()).find("MSDM2: a neighbourhood"), std::string::npos) << e.what();
+    }
+  }
+  // With a sphere of 642 vertices, the same neighbourhoods are quick: computed.
+  const Mesh sphere = icosphere(1.0, 3);
+  const Msdm2Result r = msdm2(sphere, with_far_triangle(sphere, 1000));
+  EXPECT_TRUE(std::isfinite(r.msdm2) && std::isfinite(r.reverse));
+}
