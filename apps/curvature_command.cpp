@@ -22,8 +22,14 @@ int run_curvature(const CurvatureArgs& a, const Context& ctx) {
   progress.clear();
   warn_all(ctx, report.warnings);
   progress.show("curvature");
-  const CurvatureField f = curvature_tensors(mesh, a.options.radius_ratio * box_diagonal(mesh, a.options.box),
-                                             CurvatureOptions{a.options.compensate_borders});
+  CurvatureField f;
+  try {
+    f = curvature_tensors(mesh, a.options.radius_ratio * box_diagonal(mesh, a.options.box),
+                          CurvatureOptions{a.options.compensate_borders});
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::bad_input) throw;
+    throw_input_error(a.mesh, 0, e.what());  // balls that hold the whole mesh: this file's
+  }
   progress.clear();
   std::string out = "vertex,kmin,kmax,dmin_x,dmin_y,dmin_z,dmax_x,dmax_y,dmax_z\n";
   out.reserve(out.size() + f.size() * 120);

@@ -47,8 +47,8 @@ std::string check_ball_share(const Mesh& mesh, const Adjacency& adjacency, doubl
   if (!(b.share > kBallShareWarning)) return "";
   char text[512];
   std::snprintf(text, sizeof text,
-                "%s (radius %.6g) holds %.0f%% of the mesh's vertices: its box is far larger than most of the "
-                "surface (a vertex or a part far from the rest?), so the balls are not local",
+                "%s (radius %.6g) holds %.0f%% of the mesh's vertices, so the balls are not local (a vertex "
+                "or a part far from the rest, or meshes of different sizes?)",
                 what.c_str(), radius, 100 * b.share);
   if (b.visits > kBallVisitsMax) {
     char more[256];

@@ -102,6 +102,9 @@ CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& d
                          const std::vector<std::string>& cleaning, const StageSeconds& seconds,
                          Clock::time_point start, SurfacePoints matches, const SurfaceIndex* index);
 
+// What to change where the balls would hold most of a mesh (check_ball_share).
+constexpr const char* kSmallerBalls = "leave out what lies far from the rest, or take a smaller --radius-ratio";
+
 void report(const CompareOptions& o, const char* name, int index) {
   if (o.progress) o.progress(name, index, kStages);
 }
@@ -149,7 +152,7 @@ void PreparedReference::finish() {
   // Eq. 1, with the radius of the reference (Sec. 3.2).
   radius = o.radius_ratio * box_diagonal(reference, o.box);
   if (auto w = detail::check_ball_share(reference, adjacency, radius, "reference mesh: a curvature ball",
-                                        "leave out what lies far from the rest, or take a smaller --radius-ratio");
+                                        kSmallerBalls);
       !w.empty())
     warnings.push_back(w);
   report(o, "curvature of the reference", 2);
@@ -290,6 +293,12 @@ CompareResult compare(const Mesh& reference_in, const Mesh& distorted_in, const 
   Adjacency ref_adj = build_adjacency(reference), dist_adj;
   if (!shared) dist_adj = build_adjacency(distorted);
   const double adjacency_seconds = since(t);
+  // Balls that hold most of either mesh, where their walks would take hours:
+  // refused before the matching (ball_share.hpp; the warnings come later).
+  const double radius = o.radius_ratio * box_diagonal(reference, o.box);
+  detail::check_ball_share(reference, ref_adj, radius, "reference mesh: a curvature ball", kSmallerBalls);
+  detail::check_ball_share(distorted, shared ? ref_adj : dist_adj, radius, "distorted mesh: a curvature ball",
+                           kSmallerBalls);
   // The matching first, while little else is held: its search index is the
   // largest of the temporary arrays (~230 MB at 2M triangles).
   report(o, "matching", 1);
@@ -338,6 +347,10 @@ CompareResult compare_distorted(const PreparedReference& prepared, const Mesh& d
   res.warnings.insert(res.warnings.end(), prepared.warnings.begin(), prepared.warnings.end());
   if (auto w = alignment_warning(reference, distorted); !w.empty()) res.warnings.push_back(w);
   if (auto w = edge_warning("distorted", dist_adj); !w.empty()) res.warnings.push_back(w);
+  if (auto w = detail::check_ball_share(distorted, dist_adj, prepared.radius, "distorted mesh: a curvature ball",
+                                        kSmallerBalls);
+      !w.empty())
+    res.warnings.push_back(w);
   res.seconds = seconds;
   res.radius = prepared.radius;
   res.epsilon = prepared.epsilon;

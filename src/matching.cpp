@@ -245,16 +245,12 @@ double SurfaceIndex::search(const Vec3& p, double max_distance, Index prefer, Su
   QueryState s;
   impl_->start(s, p, prefer,
                std::isfinite(max_distance) ? max_distance * max_distance : std::numeric_limits<double>::infinity());
-  if (impl_->tree) {
-    impl_->tree->nearest(p, s.best_d2, [&](Index f) { consider(s, f); });
-    if (s.best.face == std::numeric_limits<Index>::max()) return std::numeric_limits<double>::infinity();
-    out = s.best;
-    return s.best_d2;
-  }
   const Vec3 q = (p - impl_->origin) * impl_->inv_scale;  // in the BVH's frame
   // float rounding of the boxes and of the query point: a few ulps of the coordinates
   s.pad = 1e-6 * (impl_->scale + q.cwiseAbs().maxCoeff()) + 1e-30;
-  if (!(q.cwiseAbs().maxCoeff() < 1e30)) {
+  if (impl_->tree) {
+    impl_->tree->nearest(p, s.best_d2, [&](Index f) { consider(s, f); });
+  } else if (!(q.cwiseAbs().maxCoeff() < 1e30)) {
     // Beyond float's range from the surface: every triangle, in order.
     for (Index f = 0; f < s.mesh->triangles.size(); ++f) consider(s, f);
   } else {

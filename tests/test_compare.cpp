@@ -172,8 +172,13 @@ TEST(Compare, BallsThatHoldMostOfTheMeshAreReportedAndRefusedPastHours) {
     return std::count_if(r.warnings.begin(), r.warnings.end(),
                          [](const std::string& w) { return w.find("a curvature ball") != std::string::npos; });
   };
-  EXPECT_EQ(ball_warning(compare(stray, stray)), 1);
+  EXPECT_EQ(ball_warning(compare(stray, stray)), 2);  // the reference's and the distorted's
   EXPECT_EQ(ball_warning(compare(sphere, sphere)), 0);
+  Mesh small = sphere;  // a copy 1,000 times smaller: the reference's radius holds all of it
+  for (Vec3& p : small.points) p *= 1e-3;
+  const CompareResult r = compare(sphere, small);
+  EXPECT_EQ(ball_warning(r), 1);
+  EXPECT_NE(r.warnings.back().find("distorted mesh"), std::string::npos);
   // A torus of 360,000 vertices so: its walks would visit 1.3e11 vertices,
   // refused before the first (bad input; a walk begun fails the test at once).
   const Mesh big = with_far_triangle(torus(2.0, 0.7, 600, 600), 4000);
