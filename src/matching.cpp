@@ -127,23 +127,6 @@ void check_device(RTCDevice device, const char* what) {
                                          std::to_string(static_cast<int>(err)) + ")");
 }
 
-// How many triangles' axis-aligned boxes hold a point of the surface, on
-// average: the sum of the boxes' largest faces (about the surface each box
-// holds) over the triangles' area. About 1 to 3 for a mesh of well-shaped
-// triangles; a fan of n slivers, about n / 20.
-double triangles_per_box_point(const Mesh& mesh) {
-  const std::ptrdiff_t nf = static_cast<std::ptrdiff_t>(mesh.triangles.size());
-  double faces = 0, area = 0;
-#pragma omp parallel for schedule(static) reduction(+ : faces, area)
-  for (std::ptrdiff_t f = 0; f < nf; ++f) {
-    const Triangle& t = mesh.triangles[static_cast<std::size_t>(f)];
-    const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]];
-    const Vec3 e = a.cwiseMax(b).cwiseMax(c) - a.cwiseMin(b).cwiseMin(c);
-    faces += std::max({e[0] * e[1], e[1] * e[2], e[2] * e[0]});
-    area += 0.5 * (b - a).cross(c - a).norm();
-  }
-  return area > 0 ? faces / area : 0.0;  // (no area: nothing to overlap)
-}
 
 }  // namespace
 
@@ -153,8 +136,6 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh, std::span<const Index> tie_keys, Se
   if (!tie_keys.empty() && tie_keys.size() != mesh.triangles.size())
     throw Error(ErrorCode::internal, "surface index: tie keys do not match the triangles");
   impl_->keys.assign(tie_keys.begin(), tie_keys.end());
-  if (boxes == SearchBoxes::automatic)
-    boxes = triangles_per_box_point(mesh) > kOrientedBoxesPast ? SearchBoxes::oriented : SearchBoxes::axis_aligned;
   if (boxes == SearchBoxes::oriented) {
     impl_->tree = std::make_unique<detail::BoxTree>(mesh);
     return;
@@ -222,6 +203,28 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh, std::span<const Index> tie_keys, Se
   rtcReleaseGeometry(geom);
   rtcCommitScene(impl_->scene);
   check_device(impl_->device, "building the BVH");
+  if (boxes == SearchBoxes::automatic && boxes_at_surface_points() > kOrientedBoxesPast) {
+    rtcReleaseScene(impl_->scene), impl_->scene = nullptr;
+    rtcReleaseDevice(impl_->device), impl_->device = nullptr;
+    impl_->first = {};
+    impl_->tree = std::make_unique<detail::BoxTree>(mesh);
+  }
+}
+
+double SurfaceIndex::boxes_at_surface_points() const {
+  // At the centroids of kSurfaceProbes triangles spread over the mesh (each count capped: past the threshold
+  // the answer is known).
+  const std::size_t nf = impl_->mesh->triangles.size();
+  if (nf == 0) return 0;
+  std::vector<Index> out;
+  double total = 0;
+  for (std::size_t k = 0; k < kSurfaceProbes; ++k) {
+    const Triangle& t = impl_->mesh->triangles[k * nf / kSurfaceProbes];
+    const auto& x = impl_->mesh->points;
+    triangles_near((x[t[0]] + x[t[1]] + x[t[2]]) / 3, 0, out, 1024);
+    total += static_cast<double>(out.size());
+  }
+  return total / kSurfaceProbes;
 }
 
 SurfaceIndex::~SurfaceIndex() = default;

@@ -184,11 +184,28 @@ Mesh diagonal_cylinder() {
   return m;
 }
 
+// n triangles around the edge (0, 0, 0)-(0, 0, 1), the pages of a book to
+// the circle of radius 1 at height 0.5: well-shaped triangles, packed
+// around the spine.
+Mesh book(int n) {
+  Mesh m;
+  m.points = {Vec3(0, 0, 0), Vec3(0, 0, 1)};
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * 3.14159265358979323846 * i / n;
+    m.points.emplace_back(std::cos(a), std::sin(a), 0.5);
+    m.triangles.push_back({0, 1, static_cast<Index>(2 + i)});
+  }
+  return m;
+}
+
 }  // namespace
 
-TEST(Matching, AutomaticBoxesAreOrientedForSliversAlone) {
+TEST(Matching, AutomaticBoxesAreOrientedWhereTheAxisAlignedOnesPileUp) {
   EXPECT_TRUE(SurfaceIndex(test::fan(3000, 0.5)).oriented());
   EXPECT_TRUE(SurfaceIndex(diagonal_cylinder()).oriented());
+  EXPECT_TRUE(SurfaceIndex(book(2000)).oriented());
+  EXPECT_GT(SurfaceIndex(book(2000), {}, SearchBoxes::axis_aligned).boxes_at_surface_points(), 300);
+  EXPECT_LT(SurfaceIndex(test::torus(2.0, 0.7, 40, 20)).boxes_at_surface_points(), 16);
   EXPECT_FALSE(SurfaceIndex(test::fan(24, 0.5)).oriented());  // 24 triangles of a hub: well shaped enough
   EXPECT_FALSE(SurfaceIndex(test::torus(2.0, 0.7, 40, 20)).oriented());
   EXPECT_FALSE(SurfaceIndex(test::icosphere(1.0, 3)).oriented());
@@ -211,7 +228,7 @@ TEST(Matching, OrientedBoxesGiveTheAxisAlignedAnswer) {
     const Triangle t = twin.triangles[f];
     twin.triangles.push_back({t[0] + n, t[1] + n, t[2] + n});
   }
-  const Mesh meshes[] = {test::fan(2000, 0.5), diagonal_cylinder(), twin};
+  const Mesh meshes[] = {test::fan(2000, 0.5), diagonal_cylinder(), book(600), twin};
   std::mt19937 rng(9);
   for (const Mesh& m : meshes) {
     std::vector<Index> reversed(m.triangles.size());

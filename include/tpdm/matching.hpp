@@ -47,12 +47,16 @@ double closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, co
 // are the fastest where each triangle's box holds little more than the
 // triangle; slivers that lie across the axes (a fan around a vertex of high
 // valence, the long sides of a cylinder off the axes) have boxes that overlap
-// by far more, and every query would test a share of all of them: oriented
-// boxes (their own tree) follow them. `automatic` takes oriented boxes where
-// the axis-aligned ones would hold more than kOrientedBoxesPast triangles per
-// point of the surface, on average. The answers are the same either way.
+// by far more, and so do triangles packed close around a line (the pages of
+// a book, a hub's fan): every query would test a share of all of them.
+// Oriented boxes (their own tree) follow them. `automatic` takes oriented
+// boxes where the axis-aligned ones hold more than kOrientedBoxesPast
+// triangles at a point of the surface (the mean at the centroids of
+// kSurfaceProbes triangles spread over the mesh). The answers are the same
+// either way.
 enum class SearchBoxes { automatic, axis_aligned, oriented };
-inline constexpr double kOrientedBoxesPast = 16;
+inline constexpr double kOrientedBoxesPast = 32;
+inline constexpr std::size_t kSurfaceProbes = 64;
 
 // A closest-point index over the triangles of a mesh. The mesh must outlive it.
 class SurfaceIndex {
@@ -87,6 +91,11 @@ class SurfaceIndex {
 
   // Whether the index holds oriented boxes (SearchBoxes).
   bool oriented() const;
+
+  // How many triangles' boxes hold a point of the surface: the mean over
+  // kSurfaceProbes triangles' centroids (SearchBoxes::automatic's test),
+  // each count stopped past 1,024.
+  double boxes_at_surface_points() const;
 
   // closest's answer among `faces` alone (the same distances and ties), with
   // no search; kNotProjected when faces is empty.
