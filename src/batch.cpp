@@ -136,7 +136,10 @@ PairResult compare_as_given(const Mesh& reference, const Mesh& distorted, const 
     add_unique(r.warnings, r.tpdm->warnings);
   }
   if (distances) r.distances = detail::surface_distance(reference, distorted, o.sampling, shared);
-  if (msdm2) r.msdm2 = detail::msdm2(reference, distorted, o.msdm2, shared);
+  if (msdm2) {
+    r.msdm2 = detail::msdm2(reference, distorted, o.msdm2, shared);
+    add_unique(r.warnings, r.msdm2->warnings);
+  }
   if (fmpd) r.fmpd = detail::fmpd(reference, distorted, o.fmpd, shared);
   r.seconds = since(start);
   return r;

@@ -82,12 +82,12 @@ Scales scales_of(const Mesh& mesh, const Msdm2Options& o) {
   return r;
 }
 
-// Neighbourhoods that hold most of the sampled mesh: an error, before any
-// work, where their walks would take hours (ball_share.hpp).
-void check_neighbourhoods(Prepared& s, const Msdm2Options& o, const char* which) {
-  detail::check_ball_share(s.mesh, s.adjacency(), scales_of(s.mesh, o).radii.back(),
-                           std::string("MSDM2: a neighbourhood of the ") + which + " mesh",
-                           "leave out what lies far from the rest, or take a smaller --msdm2-radius");
+// Neighbourhoods that hold most of the sampled mesh: a warning, or an error
+// before any work where their walks would take hours (ball_share.hpp).
+std::string check_neighbourhoods(Prepared& s, const Msdm2Options& o, const char* which) {
+  return detail::check_ball_share(s.mesh, s.adjacency(), scales_of(s.mesh, o).radii.back(),
+                                  std::string("MSDM2: a neighbourhood of the ") + which + " mesh",
+                                  "leave out what lies far from the rest, or take a smaller --msdm2-radius");
 }
 
 Msdm2Direction direction(Prepared& s, Prepared& t, const Msdm2Options& o) {
@@ -170,10 +170,11 @@ Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Optio
   if (!shared || !shared->holds(reference) || !shared->holds(distorted))
     own = std::make_unique<PairStructures>(reference, distorted), shared = own.get();
   Prepared r(reference, *shared), d(distorted, *shared);
-  check_neighbourhoods(d, o, "distorted");
-  if (o.both_directions) check_neighbourhoods(r, o, "reference");
-  Msdm2Direction forward = direction(d, r, o);
   Msdm2Result out;
+  for (const std::string& w : {check_neighbourhoods(d, o, "distorted"),
+                               o.both_directions ? check_neighbourhoods(r, o, "reference") : std::string()})
+    if (!w.empty()) out.warnings.push_back(w);
+  Msdm2Direction forward = direction(d, r, o);
   out.msdm2 = forward.msdm2;
   out.local = std::move(forward.local);
   if (!o.both_directions) {

@@ -460,8 +460,12 @@ TEST(Msdm2, NeighbourhoodsThatHoldMostOfTheMeshAreRefusedBeforeTheWork) {
       EXPECT_NE(std::string(e.what()).find("MSDM2: a neighbourhood"), std::string::npos) << e.what();
     }
   }
-  // With a sphere of 642 vertices, the same neighbourhoods are quick: computed.
+  // With a sphere of 642 vertices, the same neighbourhoods are quick: computed,
+  // with a warning for the mesh that has the far triangle.
   const Mesh sphere = icosphere(1.0, 3);
   const Msdm2Result r = msdm2(sphere, with_far_triangle(sphere, 1000));
   EXPECT_TRUE(std::isfinite(r.msdm2) && std::isfinite(r.reverse));
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("of the distorted mesh"), std::string::npos) << r.warnings[0];
+  EXPECT_TRUE(msdm2(sphere, sphere).warnings.empty());
 }

@@ -7,6 +7,7 @@
 // values are pooled by a Minkowski mean of exponent 3. Values are in [0, 1).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "tpdm/mesh.hpp"
@@ -47,6 +48,7 @@ struct Msdm2Result {
   double symmetric = 0;           // the mean of the two
   std::vector<double> local;          // per distorted vertex (MEPP2's map)
   std::vector<double> local_reverse;  // per reference vertex
+  std::vector<std::string> warnings;  // neighbourhoods that hold most of a mesh (not local)
 };
 
 // Both directions, or MEPP2's alone (options.both_directions); each mesh's
