@@ -1,6 +1,5 @@
 #include "ball_share.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <vector>
 

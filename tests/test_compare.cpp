@@ -9,6 +9,7 @@
 #include <random>
 
 #include "surfaces.hpp"
+#include "test_helpers.hpp"
 #include "tpdm/adjacency.hpp"
 #include "tpdm/compare.hpp"
 #include "tpdm/components.hpp"
@@ -186,13 +187,9 @@ TEST(Compare, BallsThatHoldMostOfTheMeshAreReportedAndRefusedPastHours) {
   o.progress = [](const char* stage, int, int) {
     if (std::string(stage).find("curvature") != std::string::npos) throw std::logic_error("the walks began");
   };
-  try {
-    compare(big, big, o);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::bad_input);
-    EXPECT_NE(std::string(e.what()).find("hours"), std::string::npos) << e.what();
-  }
+  const auto [code, message] = error_of([&] { compare(big, big, o); });
+  EXPECT_EQ(code, ErrorCode::bad_input) << message;
+  EXPECT_NE(message.find("hours"), std::string::npos) << message;
 }
 
 TEST(Compare, RejectsInvalidOptions) {

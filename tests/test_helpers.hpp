@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
+#include "tpdm/error.hpp"
 #include "tpdm/mesh.hpp"
 
 namespace tpdm::test {
@@ -39,6 +41,18 @@ class TempDir {
 inline std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The code and the message of the tpdm::Error that f() throws; internal and
+// "no error" when it returns.
+template <class F>
+std::pair<ErrorCode, std::string> error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return {e.code(), e.what()};
+  }
+  return {ErrorCode::internal, "no error"};
 }
 
 // A unit tetrahedron, outward oriented.

@@ -17,6 +17,7 @@
 #include "msdm2_reference.hpp"
 #include "pairs.hpp"
 #include "surfaces.hpp"
+#include "test_helpers.hpp"
 #include "tpdm/distortion.hpp"
 #include "tpdm/error.hpp"
 #include "tpdm/io.hpp"
@@ -452,13 +453,9 @@ TEST(Msdm2, NeighbourhoodsThatHoldMostOfTheMeshAreRefusedBeforeTheWork) {
   // input) in either direction, the other mesh clean.
   const Mesh clean = torus(2.0, 0.7, 600, 600), stray = with_far_triangle(clean, 4000);
   for (const auto& [reference, distorted] : {std::pair{&clean, &stray}, std::pair{&stray, &clean}}) {
-    try {
-      msdm2(*reference, *distorted);
-      FAIL() << "no error";
-    } catch (const Error& e) {
-      EXPECT_EQ(e.code(), ErrorCode::bad_input);
-      EXPECT_NE(std::string(e.what()).find("MSDM2: a neighbourhood"), std::string::npos) << e.what();
-    }
+    const auto [code, message] = error_of([&] { msdm2(*reference, *distorted); });
+    EXPECT_EQ(code, ErrorCode::bad_input) << message;
+    EXPECT_NE(message.find("MSDM2: a neighbourhood"), std::string::npos) << message;
   }
   // With a sphere of 642 vertices, the same neighbourhoods are quick: computed,
   // with a warning for the mesh that has the far triangle.

@@ -21,6 +21,7 @@
 
 using namespace tpdm;
 using tpdm::test::TempDir;
+using tpdm::test::error_of;
 
 namespace {
 
@@ -34,12 +35,7 @@ void expect_same(const Mesh& a, const Mesh& b) {
 // The message and the code of the error that reading `bytes` as `name` raises.
 std::pair<ErrorCode, std::string> read_error(const TempDir& dir, const std::string& name, const std::string& bytes) {
   const std::string path = dir.write(name, bytes);
-  try {
-    read_mesh(path);
-  } catch (const Error& e) {
-    return {e.code(), e.what()};
-  }
-  return {ErrorCode::internal, "no error"};
+  return error_of([&] { read_mesh(path); });
 }
 
 void expect_input_error(const TempDir& dir, const std::string& name, const std::string& bytes,
