@@ -452,8 +452,8 @@ TEST(Msdm2, NeighbourhoodsThatHoldMostOfTheMeshAreRefusedBeforeTheWork) {
   // (0.02 of the box's largest side) holds the whole torus; refused (bad
   // input) in either direction, the other mesh clean.
   const Mesh clean = torus(2.0, 0.7, 600, 600), stray = with_far_triangle(clean, 4000);
-  for (const auto& [reference, distorted] : {std::pair{&clean, &stray}, std::pair{&stray, &clean}}) {
-    const auto [code, message] = error_of([&] { msdm2(*reference, *distorted); });
+  for (const auto& pair : {std::pair{&clean, &stray}, std::pair{&stray, &clean}}) {
+    const auto [code, message] = error_of([&] { msdm2(*pair.first, *pair.second); });
     EXPECT_EQ(code, ErrorCode::bad_input) << message;
     EXPECT_NE(message.find("MSDM2: a neighbourhood"), std::string::npos) << message;
   }
