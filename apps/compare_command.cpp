@@ -401,7 +401,11 @@ int CompareCommand::run_many() {
   progress.clear();
   int code = kOk;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    warn_all(ctx_, results[i].warnings);
+    // Which pair, unless the warning names a file of it already (of reading).
+    for (const std::string& w : results[i].warnings)
+      warn(ctx_, w.rfind(rows[i].reference + ": ", 0) == 0 || w.rfind(rows[i].distorted + ": ", 0) == 0
+                     ? w
+                     : rows[i].distorted + ": " + w);
     if (!results[i].error.empty()) {
       std::fprintf(stderr, "tpdm: error: %s\n", results[i].error.c_str());
       if (code == kOk) code = static_cast<int>(results[i].error_code);

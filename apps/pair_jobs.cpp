@@ -93,11 +93,14 @@ std::vector<RowRecord> run_rows(const RowsJob& job, const Context& ctx) {
   run.done = [&](std::size_t i, const PairResult& r, const Mesh*, const Mesh*) {
     records[i] = {pair_csv_row(job.rows[i], r, job.options.metrics),
                   pair_json_line(job.rows[i], job.extra_columns, r, job.options.metrics), r.error.empty()};
+    // Each message with the table's line of its row.
+    const std::string where = job.table + ":" + std::to_string(job.rows[i].line) + ": ";
     if (!r.error.empty()) {
       progress.clear();
-      std::fprintf(stderr, "tpdm: warning: %s:%zu: row skipped: %s\n", job.table.c_str(), job.rows[i].line, r.error.c_str());
+      std::fprintf(stderr, "tpdm: warning: %srow skipped: %s\n", where.c_str(), r.error.c_str());
     } else {
-      for (const std::string& w : r.warnings) warn(ctx, w);
+      if (!r.warnings.empty()) progress.clear();
+      for (const std::string& w : r.warnings) warn(ctx, where + w);
     }
     if (journal) {
       std::string csv = records[i].csv, js = records[i].json;

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -497,6 +498,19 @@ PYBIND11_MODULE(_tpdm, m) {
     bool pv = false;
     return pair_csv_header(extra, options_from(kw, pv).metrics);
   });
+  // The CSV and JSON lines of a row that failed outside the library (a worker's own error).
+  m.def("failed_row", [](const std::string& reference, const std::string& distorted, const std::vector<std::string>& extra,
+                         const std::vector<std::string>& extra_columns, std::size_t line, const std::string& message,
+                         const py::dict& kw) {
+    bool pv = false;
+    const std::vector<MetricKind> metrics = options_from(kw, pv).metrics;
+    const PairRow row{reference, distorted, extra, line};
+    PairResult r;
+    r.error = message;
+    r.reference = {reference, 0, 0};
+    r.distorted = {distorted, 0, 0};
+    return py::make_tuple(pair_csv_row(row, r, metrics), pair_json_line(row, extra_columns, r, metrics));
+  });
   m.def("check_options", [](const py::dict& kw) {
     bool pv = false;
     options_from(kw, pv);
@@ -526,6 +540,14 @@ PYBIND11_MODULE(_tpdm, m) {
         // One row of tpdm batch: (its CSV line, its JSON line), the same text as the command's.
         const PairRow row{f.path, distorted, extra, line};
         PairResult r;
+        auto failed = [&](const std::string& message, ErrorCode code) {
+          PairResult e;
+          e.error = message;
+          e.error_code = code;
+          e.reference = {f.path, f.mesh ? f.mesh->vertex_count() : 0, f.mesh ? f.mesh->triangle_count() : 0};
+          e.distorted = {distorted, 0, 0};
+          return e;
+        };
         {
           py::gil_scoped_release release;
           // The reference is already in memory: one row, as run_pairs would run it.
@@ -536,12 +558,17 @@ PYBIND11_MODULE(_tpdm, m) {
             r = f.reference->compare(dist);
             r.reference = {f.path, f.mesh->vertex_count(), f.mesh->triangle_count()};
             r.distorted = {distorted, dist.vertex_count(), dist.triangle_count()};
+            // The files' warnings after the comparison's, each once (as run_pairs).
+            auto add = [&](const std::vector<std::string>& w) {
+              for (const std::string& x : w)
+                if (std::find(r.warnings.begin(), r.warnings.end(), x) == r.warnings.end()) r.warnings.push_back(x);
+            };
+            add(f.report.warnings);
+            add(report.warnings);
           } catch (const Error& e) {
-            r = PairResult{};
-            r.error = e.what();
-            r.error_code = e.code();
-            r.reference = {f.path, f.mesh ? f.mesh->vertex_count() : 0, f.mesh ? f.mesh->triangle_count() : 0};
-            r.distorted = {distorted, 0, 0};
+            r = failed(e.what(), e.code());
+          } catch (const std::bad_alloc&) {
+            r = failed(distorted + ": out of memory", ErrorCode::insufficient_memory);  // as run_pairs
           }
         }
         return py::make_tuple(pair_csv_row(row, r, f.options.metrics), pair_json_line(row, extra_columns, r, f.options.metrics),

@@ -127,6 +127,10 @@ json row_values(const PairResult& r, const std::vector<MetricKind>& metrics) {
   v["distorted_vertices"] = r.distorted.vertices;
   v["seconds"] = r.seconds;
   v["error"] = ok ? json(nullptr) : json(r.error);
+  // Its warnings, in one field (pair_json_line puts the list).
+  std::string w;
+  for (const std::string& x : r.warnings) w += (w.empty() ? "" : " | ") + x;
+  v["warnings"] = w;
   return v;
 }
 
@@ -228,6 +232,7 @@ std::string pair_json_line(const PairRow& row, const std::vector<std::string>& e
   for (std::size_t k = 0; k < extra_columns.size() && k < row.extra.size(); ++k) j[extra_columns[k]] = row.extra[k];
   const json v = row_values(r, metrics);
   for (auto it = v.begin(); it != v.end(); ++it) j[it.key()] = it.value();
+  j["warnings"] = r.warnings;
   return dump(j, -1) + "\n";
 }
 

@@ -3,6 +3,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -69,6 +70,35 @@ TEST(BatchCommand, RowsInTheTablesOrderWithItsColumnsAndTheirErrors) {
   EXPECT_LT(rows[0]["tpdm"].get<double>(), rows[2]["tpdm"].get<double>());
 }
 
+TEST(BatchCommand, EachRowsWarningsInItsRowAndOnStandardErrorWithItsLine) {
+  TempDir dir;
+  write_noisy(dir, {1});
+  // The reference moved far away, with a vertex that no face uses: two warnings.
+  Mesh moved = read_mesh(kBimba);
+  const BoundingBox box = bounding_box(moved);
+  for (Vec3& p : moved.points) p += 100 * (box.max - box.min);
+  moved.points.push_back(moved.points[0]);
+  write_mesh(moved, dir.file("moved.ply"));
+  const std::string table = dir.write("pairs.csv", "reference,distorted\nref.ply,noisy_1.ply\nref.ply,moved.ply\n");
+  const Outcome r = run_tpdm({"batch", table, "--jsonl", "-"}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::vector<json> rows = json_lines(r.out);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_TRUE(rows[0]["warnings"].empty()) << rows[0];
+  const std::vector<std::string> w = rows[1]["warnings"].get<std::vector<std::string>>();
+  ASSERT_EQ(w.size(), 2u) << rows[1];
+  EXPECT_NE(w[0].find("do not look aligned"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("moved.ply: ignoring 1 vertices that no face uses"), std::string::npos) << w[1];
+  for (const std::string& x : w) EXPECT_NE(r.err.find("tpdm: warning: " + table + ":3: " + x + "\n"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(table + ":2: "), std::string::npos) << r.err;
+  // In CSV, one field: the warnings separated by " | ".
+  const Outcome csv = run_tpdm({"batch", table, "--csv", "-"}, dir);
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  const std::string header = csv.out.substr(0, csv.out.find('\n'));
+  EXPECT_EQ(header.substr(header.size() - 15), ",error,warnings") << header;
+  EXPECT_NE(csv.out.find(",\"" + w[0] + " | " + w[1] + "\"\n"), std::string::npos) << csv.out;
+}
+
 TEST(BatchCommand, AnInterruptedRunResumesWhereItStopped) {
   // The third row's distorted file is a pipe that nobody writes: the run
   // blocks there and is interrupted. The output is not written (atomic), the
@@ -106,11 +136,13 @@ TEST(BatchCommand, AnInterruptedRunResumesWhereItStopped) {
   auto without_seconds = [](const std::string& csv) {
     std::istringstream in(csv);
     std::string out, line;
-    while (std::getline(in, line)) {
+    std::size_t at = 0;  // the seconds' column (no field here holds a comma)
+    for (bool header = true; std::getline(in, line); header = false) {
       std::vector<std::string> f;
       std::istringstream l(line);
       for (std::string x; std::getline(l, x, ',');) f.push_back(x);
-      f.erase(f.end() - 1);  // seconds (the error field is empty: dropped by getline)
+      if (header) at = std::find(f.begin(), f.end(), "seconds") - f.begin();
+      if (at < f.size()) f.erase(f.begin() + at);
       for (const std::string& x : f) out += x + ",";
       out += "\n";
     }

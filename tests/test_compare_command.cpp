@@ -179,6 +179,24 @@ TEST(CompareCommand, SeveralDistortedMeshesGiveTheBitsOfSeparateCalls) {
   EXPECT_NE(refused.err.find("%d"), std::string::npos) << refused.err;
 }
 
+TEST(CompareCommand, SeveralDistortedMeshesWarningsNameTheirFile) {
+  TempDir dir;
+  write_noisy(dir, 1);
+  Mesh moved = read_mesh(kBimba);  // far away, with a vertex that no face uses
+  const BoundingBox box = bounding_box(moved);
+  for (Vec3& p : moved.points) p += 100 * (box.max - box.min);
+  moved.points.push_back(moved.points[0]);
+  const std::string noisy = dir.file("noisy_1.ply"), far = dir.file("moved.ply");
+  write_mesh(moved, far);
+  const Outcome r = run_tpdm({"compare", kBimba, noisy, far, "--csv", "-"}, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("tpdm: warning: " + far + ": the meshes do not look aligned"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("tpdm: warning: " + far + ": ignoring 1 vertices that no face uses\n"), std::string::npos)
+      << r.err;  // named once: reading's warning has the file already
+  EXPECT_EQ(r.err.find(noisy), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(far + ": " + far), std::string::npos) << r.err;
+}
+
 TEST(CompareCommand, FramesGiveOneRowPerFrameAndASummary) {
   TempDir dir;
   const Mesh ref = read_mesh(kBimba);
@@ -210,7 +228,8 @@ TEST(CompareCommand, FramesGiveOneRowPerFrameAndASummary) {
   EXPECT_EQ(fixed.code, 3);
   const auto rows = csv_rows(fixed.out);
   ASSERT_EQ(rows.size(), 5u);
-  EXPECT_NE(rows[4].back().find("dist_3.ply"), std::string::npos);
+  ASSERT_EQ(rows[0].end()[-2], "error");
+  EXPECT_NE(rows[4].end()[-2].find("dist_3.ply"), std::string::npos);
   EXPECT_NE(fixed.err.find("dist_3.ply"), std::string::npos);
 }
 

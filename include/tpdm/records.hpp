@@ -21,8 +21,9 @@ std::string compare_json(const PairResult& result, const PairOptions& options, i
 
 // The columns of a batch row: reference, distorted, the table's other
 // columns, then per metric asked: tpdm, score, ltpdm_p95, ltpdm_max |
-// hausdorff, hausdorff_relative | rms, mrms, rms_relative, mrms_relative;
-// then reference_vertices, distorted_vertices, seconds, error.
+// msdm2, msdm2_reverse, msdm2_symmetric | fmpd, fmpd_unclamped | hausdorff,
+// hausdorff_relative | rms, mrms, rms_relative, mrms_relative; then
+// reference_vertices, distorted_vertices, seconds, error, warnings.
 std::vector<std::string> pair_columns(const std::vector<std::string>& extra_columns,
                                       const std::vector<MetricKind>& metrics);
 std::string pair_csv_header(const std::vector<std::string>& extra_columns, const std::vector<MetricKind>& metrics);
@@ -30,7 +31,8 @@ std::string pair_csv_header(const std::vector<std::string>& extra_columns, const
 // to the same double, an empty field for a value not computed (a failed row).
 std::string pair_csv_row(const PairRow& row, const PairResult& result, const std::vector<MetricKind>& metrics);
 // The same as one JSON object on one line (with its "\n"); "line" is added,
-// a failed row has "error" and null values.
+// a failed row has "error" and null values; "warnings" is a list (in CSV,
+// one field, the warnings separated by " | ").
 std::string pair_json_line(const PairRow& row, const std::vector<std::string>& extra_columns, const PairResult& result,
                            const std::vector<MetricKind>& metrics);
 

@@ -65,6 +65,8 @@ def main(argv=None):
         for row in out.rows:
             if row.get("error"):
                 print("tpdm: warning: %s:%s: row skipped: %s" % (a.pairs, row.get("line"), row["error"]), file=sys.stderr)
+            for w in row.get("warnings", []):
+                print("tpdm: warning: %s:%s: %s" % (a.pairs, row.get("line"), w), file=sys.stderr)
         print("tpdm batch: %d rows, %d computed, %d failed" % (len(out), len(out) - out.failed, out.failed),
               file=sys.stderr)
     return 3 if out.failed else 0

@@ -59,9 +59,10 @@ def _rows_task(token, path, rows, extra_columns, options):
             ref, here = _prepared(token, path, options)
             csv, js, ok = ref.row(distorted, list(extra), list(extra_columns), int(line))
             out.append((csv, js, ok, here))
-        except Exception as e:  # an unexpected failure is the row's error, not the batch's
-            row = {"line": line, "reference": path, "distorted": distorted, "error": "%s: %s" % (type(e).__name__, e)}
-            out.append(("", json.dumps(row) + "\n", False, False))
+        except Exception as e:  # an unexpected failure is the row's error, not the batch's (in both outputs)
+            csv, js = _tpdm.failed_row(path, distorted, list(extra), list(extra_columns), int(line),
+                                       "%s: %s" % (type(e).__name__, e), options)
+            out.append((csv, js, False, False))
     return out
 
 
