@@ -111,3 +111,25 @@ def test_python_m_tpdm_batch_gives_the_commands_rows(table, tmp_path):
         return sorted(x for x in err.splitlines() if x.startswith("tpdm: warning: "))
     assert messages(p.stderr) == messages(command_err)
     assert sum("pairs.csv:9: " in x for x in messages(p.stderr)) == 2, p.stderr
+
+
+def test_a_row_that_fails_outside_the_library_keeps_its_line_in_both_outputs(table, monkeypatch):
+    import csv
+    import json
+    from tpdm import _dask
+
+    def boom(token, path, options):
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr(_dask, "_prepared", boom)
+    options = {"metrics": ("tpdm", "rms")}
+    header = tpdm._tpdm.pair_csv_header(["codec"], options)
+    results = _dask._rows_task("t", "bimba.ply", [("bimba_1.ply", ["x, y"], 2)], ["codec"], options)
+    out = _dask.Batch(header, results)
+    assert out.failed == 1
+    rows = list(csv.DictReader(out.csv.splitlines()))
+    assert len(rows) == 1 and len(next(csv.reader([out.csv.splitlines()[1]]))) == len(header.strip().split(","))
+    assert rows[0]["reference"] == "bimba.ply" and rows[0]["codec"] == "x, y"
+    assert rows[0]["error"] == "RuntimeError: boom" and rows[0]["tpdm"] == "" and rows[0]["warnings"] == ""
+    line = json.loads(out.jsonl)
+    assert line["line"] == 2 and line["error"] == "RuntimeError: boom" and line["tpdm"] is None
