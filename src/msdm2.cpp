@@ -153,8 +153,10 @@ Msdm2Direction msdm2_direction(const Mesh& sampled, const Mesh& target, const Ms
   check_meshes(sampled, target);
   detail::PairStructures structures(sampled, target);
   Prepared s(sampled, structures), t(target, structures);
-  check_neighbourhoods(s, o, "sampled");
-  return direction(s, t, o);
+  const std::string warning = check_neighbourhoods(s, o, "sampled");
+  Msdm2Direction d = direction(s, t, o);
+  if (!warning.empty()) d.warnings.push_back(warning);
+  return d;
 }
 
 Msdm2Result msdm2(const Mesh& reference, const Mesh& distorted, const Msdm2Options& o) {

@@ -465,4 +465,10 @@ TEST(Msdm2, NeighbourhoodsThatHoldMostOfTheMeshAreRefusedBeforeTheWork) {
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("of the distorted mesh"), std::string::npos) << r.warnings[0];
   EXPECT_TRUE(msdm2(sphere, sphere).warnings.empty());
+  // One direction alone says so too.
+  const Msdm2Direction one = msdm2_direction(with_far_triangle(sphere, 1000), sphere);
+  ASSERT_EQ(one.warnings.size(), 1u);
+  EXPECT_NE(one.warnings[0].find("of the sampled mesh"), std::string::npos) << one.warnings[0];
+  EXPECT_EQ(one.msdm2, r.msdm2);
+  EXPECT_TRUE(msdm2_direction(sphere, with_far_triangle(sphere, 1000)).warnings.empty());
 }

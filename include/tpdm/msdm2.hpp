@@ -38,6 +38,7 @@ struct Msdm2Direction {
   double msdm2 = 0;                // pooled over the sampled mesh's used vertices
   std::vector<double> local;       // per vertex of the sampled mesh (0 where unused)
   double largest_side = 0;         // of the sampled mesh's bounding box: the radii's unit
+  std::vector<std::string> warnings;  // neighbourhoods that hold most of the sampled mesh (not local)
 };
 
 Msdm2Direction msdm2_direction(const Mesh& sampled, const Mesh& target, const Msdm2Options& options = {});
