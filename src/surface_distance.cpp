@@ -209,6 +209,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
       for (Index v : a.triangles[f]) vertex_face[v] = static_cast<Index>(f);
   constexpr std::size_t vertex_chunk = 4096, face_chunk = 1024;
   constexpr std::size_t kPairCandidates = 256;  // past that, a range query per sample
+  constexpr double kFarApart = 16;              // every bound past this many times a pair's spread: a search per sample
   const std::size_t nvc = vertices_alone ? (nv + vertex_chunk - 1) / vertex_chunk : 0;
   const std::size_t nfc = k ? (nf + face_chunk - 1) / face_chunk : 0;
   std::vector<Partial> partial(nvc + nfc);
@@ -261,7 +262,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
     for (std::size_t c = 0; c < nfc; ++c) {
       Partial& p = partial[nvc + c];
       const std::size_t end = std::min(nf, (c + 1) * face_chunk);
-      Index last_found = kNoFace;  // by the last sample searched alone
+      Index last_found = kNoFace;  // nearest to the last sample that a search or the range found nearer than its bound
       auto face_at = [&](std::size_t i) { return face_order.empty() ? i : std::size_t(face_order[i]); };
       for (std::size_t first = c * face_chunk, last; first < end; first = last) {
         // This triangle and the next when they share an edge (a quad, in most
@@ -307,14 +308,26 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
           for (std::size_t j = 0; j < m; ++j) p.add(weight[j], 0.0);
           continue;
         }
-        double reach = 0;
+        double size2 = 0, reach = 0;  // the samples' squared spread about g, and how far the range must go
+        for (std::size_t j = 0; j < m; ++j) size2 = std::max(size2, (points[j] - g).squaredNorm());
+        if (last_found != kNoFace && std::any_of(best.begin(), best.begin() + m, [&](double x) { return x > size2; }))
+          // Bounds long against the triangles (b moved or shifted as a whole):
+          // the triangle nearest to the last sample is most often as near as
+          // any, and shortens the range.
+          for (std::size_t j = 0; j < m; ++j)
+            if (best[j] > 0) best[j] = std::min(best[j], squared_distance(b, last_found, points[j]));
         for (std::size_t j = 0; j < m; ++j) reach = std::max(reach, (points[j] - g).norm() + std::sqrt(best[j]));
-        ib.triangles_near(g, reach * (1 + 1e-9), near, kPairCandidates);
-        if (near.size() > kPairCandidates) {
-          // Surfaces far apart (bounds large against the triangles): the
-          // range around the pair holds too many; each sample is searched
-          // alone (the same exact minimum), bounded also by the triangle the
-          // last one found, most often as near as its own.
+        // Every bound past kFarApart times the samples' spread: the range would
+        // hold triangles all at about the same distance, which neither the
+        // spheres nor the prisms below tell apart.
+        const bool far_apart =
+            std::all_of(best.begin(), best.begin() + m, [&](double x) { return x > kFarApart * kFarApart * size2; });
+        if (!far_apart) ib.triangles_near(g, reach * (1 + 1e-9), near, kPairCandidates);
+        if (far_apart || near.size() > kPairCandidates) {
+          // Surfaces far apart (bounds large against the triangles), or a
+          // range that holds too many: each sample is searched alone (the
+          // same exact minimum), bounded also by the triangle the last one
+          // found, most often as near as its own.
           for (std::size_t j = 0; j < m; ++j) {
             double d2 = best[j];
             if (d2 == 0) {
@@ -348,7 +361,7 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
             if (gap[i] > 0 || (shared && near[i] == owner[j])) continue;  // its own: the bound already
             if (slabs.farther(i, b, near[i], points[j], d)) continue;
             const double e2 = squared_distance(b, near[i], points[j]);
-            if (e2 < d2) d2 = e2, d = std::sqrt(d2);
+            if (e2 < d2) d2 = e2, d = std::sqrt(d2), last_found = near[i];
           }
           p.add(weight[j], d2);
         }

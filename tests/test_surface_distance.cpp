@@ -182,6 +182,30 @@ TEST(SurfaceDistance, SurfacesFarApartAreSearchedSampleBySample) {
   EXPECT_GT(d.ab.rms, 0.2);
 }
 
+TEST(SurfaceDistance, ACopyMovedAsAWholeAsEverySampleSearchedAlone) {
+  // Of the same triangles, moved as a whole (a registration off by one to
+  // two edges, then by 20): each sample's bound from its own triangle is
+  // long, the triangle nearest to the last sample shortens it (then the
+  // range, or past 16 spreads a search per sample); the same exact distances.
+  const Mesh a = test::torus(2.0, 0.7, 90, 40);
+  NoiseOptions noise;
+  noise.amplitude = 0.002;
+  for (double shift : {0.15, 2.0}) {
+    Mesh b = add_noise(a, noise);
+    for (Vec3& p : b.points) p += Vec3(0.3 * shift, shift, 0.2 * shift);
+    SamplingOptions so;
+    so.samples_per_face = 3;
+    const SurfaceDistance d = surface_distance(a, b, so);
+    const OneSidedDistance ab = one_sided_distance(sample_surface(a, so), SurfaceIndex(b));
+    const OneSidedDistance ba = one_sided_distance(sample_surface(b, so), SurfaceIndex(a));
+    EXPECT_GT(d.ab.rms, 0.1 * shift) << shift;
+    EXPECT_EQ(d.ab.hausdorff, ab.hausdorff) << shift;
+    EXPECT_EQ(d.ba.hausdorff, ba.hausdorff) << shift;
+    EXPECT_NEAR(d.ab.rms, ab.rms, 1e-12 * ab.rms) << shift;
+    EXPECT_NEAR(d.ba.mean, ba.mean, 1e-12 * ba.mean) << shift;
+  }
+}
+
 TEST(SurfaceDistance, SameBitsForAnyThreadCount) {
   const Mesh a = test::torus(2.0, 0.7, 60, 25);
   NoiseOptions noise;
