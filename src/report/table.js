@@ -59,7 +59,7 @@ tpdm.run(() => {
   const trs = rows.map((r, index) => {
     const tr = el("tr", { class: r.error ? "failed" : "", "data-index": index, "data-line": r.line });
     D.columns.forEach((c, i) => {
-      const v = r[c];
+      const v = Array.isArray(r[c]) ? r[c].join(" | ") : r[c];  // a row's warnings, as in CSV
       const td = el("td", { class: numeric[i] ? "num" : "", text: numeric[i] ? fmt(v) : v === null || v === undefined ? "" : String(v) });
       if (v !== null && v !== undefined) td.dataset.value = String(v);
       tr.append(td);

@@ -172,11 +172,23 @@ def test_table_report_sorts_and_plots_each_metric_against_the_mos(browser, noisy
 
 def test_batch_report_without_mos_has_the_table_only(browser, noisy, tmp_path):
     table = tmp_path / "pairs.csv"
-    table.write_text(f"reference,distorted,codec\n{BIMBA},{noisy},draco\n{BIMBA},{BIMBA},none\n")
+    # Two vertices that no face uses and two edges between faces of opposite orientation: its row's
+    # three warnings, as in CSV.
+    odd = tmp_path / "odd.off"
+    odd.write_text("OFF\n6 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n6 6 6\n3 0 1 2\n3 0 2 3\n3 1 2 3\n")
+    table.write_text(f"reference,distorted,codec\n{BIMBA},{noisy},draco\n{BIMBA},{BIMBA},none\n{odd},{odd},odd\n")
     page = tmp_path / "batch.html"
     run_tpdm("batch", table, "--report", page, "--csv", tmp_path / "rows.csv")
     load(browser, page)
-    assert browser.evaluate("document.querySelectorAll('#rows tbody tr').length") == 2
+    assert browser.evaluate("document.querySelectorAll('#rows tbody tr').length") == 3
+    cells = browser.evaluate("(() => { const i = [...document.querySelectorAll('#rows th')]"
+                             ".findIndex((h) => h.dataset.column === 'warnings');"
+                             " return [...document.querySelectorAll('#rows tbody tr')].map((r) => r.children[i].textContent); })()")
+    import csv
+    rows = list(csv.DictReader((tmp_path / "rows.csv").read_text().splitlines()))
+    assert cells == [r["warnings"] for r in rows]
+    assert cells[0] == "" and cells[2].count(" | ") == 2, cells  # three warnings
+    assert cells[2].endswith("odd.off: ignoring 2 vertices that no face uses"), cells
     assert browser.evaluate("document.querySelectorAll('svg circle.point').length") == 0
     assert browser.evaluate("[...document.querySelectorAll('#rows th')].map((h) => h.dataset.column)")[:3] == \
         ["reference", "distorted", "codec"]
