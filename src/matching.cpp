@@ -337,17 +337,27 @@ namespace {
 // Below this many points, all of them and the index stay in the caches in any order.
 constexpr std::size_t kSpaceOrderMin = 1 << 16;
 
-// closest(k) for every active point k, in parallel; kNotProjected for the others.
+// closest(k, last) for every active point k, in parallel; kNotProjected for
+// the others. last: the answer for the point before k in its chunk (in space
+// order), a neighbour (nullptr for a chunk's first).
 template <class Closest>
 SurfacePoints project_each(std::span<const Vec3> points, std::span<const std::uint8_t> active, Closest closest) {
   SurfacePoints out(points.size());
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(points.size());
+  const std::size_t n = points.size(), chunk = 1024;
   // In space order (visit_order.hpp): each query answers alone, so only the time changes.
   const std::vector<Index> order = points.size() >= kSpaceOrderMin ? detail::morton_order(points) : std::vector<Index>{};
-#pragma omp parallel for schedule(dynamic, 1024)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const std::size_t k = order.empty() ? static_cast<std::size_t>(i) : order[i];
-    out[k] = !active.empty() && !active[k] ? kNotProjected : closest(k);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t c = 0; c < (n + chunk - 1) / chunk; ++c) {
+    const SurfacePoint* last = nullptr;
+    for (std::size_t i = c * chunk; i < std::min(n, (c + 1) * chunk); ++i) {
+      const std::size_t k = order.empty() ? i : order[i];
+      if (!active.empty() && !active[k]) {
+        out[k] = kNotProjected;
+        continue;
+      }
+      out[k] = closest(k, last);
+      if (std::isfinite(out[k].distance)) last = &out[k];
+    }
   }
   return out;
 }
@@ -357,21 +367,27 @@ SurfacePoints project_each(std::span<const Vec3> points, std::span<const std::ui
 SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
                              std::span<const std::uint8_t> active, std::span<const double> bounds,
                              bool prefer_same_index, const Adjacency* target) {
-  return project_each(points, active, [&](std::size_t k) {
+  return project_each(points, active, [&](std::size_t k, const SurfacePoint* last) {
     const Index prefer = prefer_same_index ? static_cast<Index>(k) : kNoVertex;
     if (target && prefer_same_index && bounds[k] == 0 && k + 1 < target->face_offset.size()) {
       const SurfacePoint sp = index.closest_among(points[k], target->faces(prefer), prefer);
       if (sp.distance == 0) return sp;
     }
+    // A bound long against the neighbour's distance (a surface moved as a
+    // whole): the neighbour's triangle, most often about as near, is one too.
+    // The answer is the same (ties do not depend on the bound), the search shorter.
+    double bound = bounds[k];
+    if (last && bound > 2 * last->distance)
+      bound = std::min(bound, index.closest_among(points[k], std::span(&last->face, 1)).distance);
     // A little above the bound: the candidate that gave it must not be lost to rounding.
-    const SurfacePoint sp = index.closest(points[k], bounds[k] * (1 + 1e-9), prefer);
+    const SurfacePoint sp = index.closest(points[k], bound * (1 + 1e-9), prefer);
     return std::isfinite(sp.distance) ? sp : index.closest(points[k], std::numeric_limits<double>::infinity(), prefer);
   });
 }
 
 SurfacePoints project_points(const SurfaceIndex& index, std::span<const Vec3> points,
                              std::span<const std::uint8_t> active, double max_distance) {
-  return project_each(points, active, [&](std::size_t k) { return index.closest(points[k], max_distance); });
+  return project_each(points, active, [&](std::size_t k, const SurfacePoint*) { return index.closest(points[k], max_distance); });
 }
 
 }  // namespace tpdm

@@ -117,6 +117,36 @@ TEST(Matching, DistanceBoundsGiveTheSameAnswer) {
   }
 }
 
+// Points of a copy moved as a whole, each bounded by its own vertex (far
+// against the surface it meets): the neighbour's triangle shortens the
+// search; the same answers, ties to the preferred vertex included.
+TEST(Matching, BoundsOfACopyMovedAsAWholeGiveTheSameAnswer) {
+  const Mesh m = test::torus(2.0, 0.7, 120, 60);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);
+  std::vector<Vec3> q;
+  std::vector<double> bounds;
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    q.push_back(m.points[v] + Vec3(0.3 + u(rng), 0.2 + u(rng), u(rng)));
+    bounds.push_back((q.back() - m.points[v]).norm());
+  }
+  q[17] = m.points[17];  // on its own vertex: a tie among its triangles, to the preferred one
+  bounds[17] = 0;
+  const SurfaceIndex index(m);
+  for (bool prefer : {false, true}) {
+    const auto bounded = project_points(index, q, {}, bounds, prefer);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      // Each point searched alone, without a bound.
+      const SurfacePoint plain = index.closest(q[i], std::numeric_limits<double>::infinity(),
+                                               prefer ? static_cast<Index>(i) : kNoVertex);
+      EXPECT_EQ(bounded[i].distance, plain.distance) << i;
+      EXPECT_EQ(bounded[i].face, plain.face) << i;
+      EXPECT_EQ(bounded[i].bary, plain.bary) << i;
+    }
+    EXPECT_EQ(bounded[17].distance, 0.0);
+  }
+}
+
 // A point left on its own vertex is matched among that vertex's triangles
 // without a search (project_points with the target's adjacency): the same
 // face, weights and distance as the search, ties (a coincident twin
