@@ -208,8 +208,11 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
     for (std::size_t f = nf; f-- > 0;)
       for (Index v : a.triangles[f]) vertex_face[v] = static_cast<Index>(f);
   constexpr std::size_t vertex_chunk = 4096, face_chunk = 1024;
-  constexpr std::size_t kPairCandidates = 256;  // past that, a range query per sample
-  constexpr double kFarApart = 16;              // every bound past this many times a pair's spread: a search per sample
+  // Past this many triangles in a pair's range, a search per sample: the
+  // spheres and prisms below reject a sliver's candidates (slivers, where the
+  // index holds oriented boxes) far less well than well-shaped ones.
+  const std::size_t pair_candidates = ib.oriented() ? 256 : 1024;
+  constexpr double kFarApart = 64;  // every bound past this many times a pair's spread: a search per sample
   const std::size_t nvc = vertices_alone ? (nv + vertex_chunk - 1) / vertex_chunk : 0;
   const std::size_t nfc = k ? (nf + face_chunk - 1) / face_chunk : 0;
   std::vector<Partial> partial(nvc + nfc);
@@ -322,8 +325,8 @@ OneSidedDistance one_sided(const Mesh& a, const Mesh& b, const SurfaceIndex& ib,
         // spheres nor the prisms below tell apart.
         const bool far_apart =
             std::all_of(best.begin(), best.begin() + m, [&](double x) { return x > kFarApart * kFarApart * size2; });
-        if (!far_apart) ib.triangles_near(g, reach * (1 + 1e-9), near, kPairCandidates);
-        if (far_apart || near.size() > kPairCandidates) {
+        if (!far_apart) ib.triangles_near(g, reach * (1 + 1e-9), near, pair_candidates);
+        if (far_apart || near.size() > pair_candidates) {
           // Surfaces far apart (bounds large against the triangles), or a
           // range that holds too many: each sample is searched alone (the
           // same exact minimum), bounded also by the triangle the last one
