@@ -549,6 +549,17 @@ int main(int argc, char** argv) {
     const double s = timed([&] { sd = surface_distance(ref, far); });
     std::printf("%zu vertices against a copy 100 diagonals away: %.3f s\n", ref.points.size(), s);
     report["distances_far_apart"] = {{"vertices", ref.points.size()}, {"seconds", s}, {"hausdorff", sd.hausdorff}};
+    // A registration off by 0.003 and 0.03 of the diagonal (one to two, then
+    // 15 edges): each sample's own triangle is that far, the surface nearer.
+    json moved = json::array();
+    for (double by : {0.003, 0.03}) {
+      Mesh copy = ref;
+      for (Vec3& p : copy.points) p.y() += by * bounding_box(ref).diagonal();
+      const double t = timed([&] { sd = surface_distance(ref, copy); });
+      std::printf("%zu vertices against a copy moved by %g of the diagonal: %.3f s\n", ref.points.size(), by, t);
+      moved.push_back({{"moved_by", by}, {"seconds", t}, {"hausdorff", sd.hausdorff}});
+    }
+    report["distances_moved"] = moved;
   }
 
   // 9. Many pairs (issue 17): a pair's cost with the reference prepared once
