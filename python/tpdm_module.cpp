@@ -540,36 +540,17 @@ PYBIND11_MODULE(_tpdm, m) {
         // One row of tpdm batch: (its CSV line, its JSON line), the same text as the command's.
         const PairRow row{f.path, distorted, extra, line};
         PairResult r;
-        auto failed = [&](const std::string& message, ErrorCode code) {
-          PairResult e;
-          e.error = message;
-          e.error_code = code;
-          e.reference = {f.path, f.mesh ? f.mesh->vertex_count() : 0, f.mesh ? f.mesh->triangle_count() : 0};
-          e.distorted = {distorted, 0, 0};
-          return e;
-        };
         {
           py::gil_scoped_release release;
-          // The reference is already in memory: one row, as run_pairs would run it.
-          try {
-            if (!f.error.empty()) throw Error(f.code, f.error);
-            ReadReport report;
-            const Mesh dist = read_mesh(distorted, &report, f.options.read);
-            r = f.reference->compare(dist);
-            r.reference = {f.path, f.mesh->vertex_count(), f.mesh->triangle_count()};
-            r.distorted = {distorted, dist.vertex_count(), dist.triangle_count()};
-            // The files' warnings after the comparison's, each once (as run_pairs).
-            auto add = [&](const std::vector<std::string>& w) {
-              for (const std::string& x : w)
-                if (std::find(r.warnings.begin(), r.warnings.end(), x) == r.warnings.end()) r.warnings.push_back(x);
-            };
-            add(f.report.warnings);
-            add(report.warnings);
-          } catch (const Error& e) {
-            r = failed(e.what(), e.code());
-          } catch (const std::bad_alloc&) {
-            r = failed(distorted + ": out of memory", ErrorCode::insufficient_memory);  // as run_pairs
+          // The reference is already in memory: one row, as run_pairs runs it.
+          if (f.error.empty()) {
+            r = f.reference->compare_file(distorted, f.report.warnings);
+          } else {  // every row of a reference that could not be read or prepared says so
+            r.error = f.error;
+            r.error_code = f.code;
+            r.distorted = {distorted, 0, 0};
           }
+          r.reference = {f.path, f.mesh ? f.mesh->vertex_count() : 0, f.mesh ? f.mesh->triangle_count() : 0};
         }
         return py::make_tuple(pair_csv_row(row, r, f.options.metrics), pair_json_line(row, extra_columns, r, f.options.metrics),
                               r.error.empty());

@@ -271,6 +271,33 @@ PairResult PairReference::compare_in_place(Mesh& distorted) const {
                       : compare_pair(*i.mesh, distorted, i.options, i.prepared.get());
 }
 
+PairResult PairReference::compare_file(const std::string& path, const std::vector<std::string>& reference_warnings,
+                                       std::unique_ptr<Mesh>* read) const {
+  const auto start = Clock::now();
+  PairResult r;
+  std::unique_ptr<Mesh> dist;
+  auto failed = [&](const std::string& message, ErrorCode code) {
+    r = PairResult{};
+    r.error = message;
+    r.error_code = code;
+  };
+  try {
+    ReadReport report;
+    dist = std::make_unique<Mesh>(read_mesh(path, &report, impl_->options.read));
+    r = compare_in_place(*dist);
+    add_unique(r.warnings, reference_warnings);
+    add_unique(r.warnings, report.warnings);
+  } catch (const Error& e) {
+    failed(e.what(), e.code());
+  } catch (const std::bad_alloc&) {
+    failed(path + ": out of memory", ErrorCode::insufficient_memory);
+  }
+  r.distorted = info(path, dist ? *dist : Mesh{});
+  r.seconds = since(start);
+  if (read) *read = std::move(dist);
+  return r;
+}
+
 std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOptions& o, const PairRun& run) {
   // Grouped by reference, in the order of each reference's first row.
   std::map<std::string, std::size_t> first;
@@ -295,6 +322,7 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
     PairResult& r = out[i];
     const auto start = Clock::now();
     std::unique_ptr<Mesh> dist;
+    bool held_ready = false;  // the reference read and prepared
     try {
       if (current != row.reference || (!ref && ref_error.empty())) {
         // The next reference: the last one's memory goes first.
@@ -311,12 +339,7 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
       }
       if (!ref_error.empty()) throw Error(ref_code, ref_error);  // every row of a bad reference says so
       if (!held) held = std::make_unique<const PairReference>(*ref, o);
-      ReadReport dist_report;
-      dist = std::make_unique<Mesh>(read_mesh(row.distorted, &dist_report, o.read));
-      PairResult c = held->compare_in_place(*dist);
-      r = std::move(c);
-      add_unique(r.warnings, ref_report.warnings);
-      add_unique(r.warnings, dist_report.warnings);
+      held_ready = true;
     } catch (const Error& e) {
       r = PairResult{};
       r.error = e.what();
@@ -326,6 +349,7 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
       r.error = row.distorted + ": out of memory";
       r.error_code = ErrorCode::insufficient_memory;
     }
+    if (held_ready) r = held->compare_file(row.distorted, ref_report.warnings, &dist);
     r.reference = info(row.reference, ref ? *ref : Mesh{});
     r.distorted = info(row.distorted, dist ? *dist : Mesh{});
     r.seconds = since(start);

@@ -127,10 +127,7 @@ json row_values(const PairResult& r, const std::vector<MetricKind>& metrics) {
   v["distorted_vertices"] = r.distorted.vertices;
   v["seconds"] = r.seconds;
   v["error"] = ok ? json(nullptr) : json(r.error);
-  // Its warnings, in one field (pair_json_line puts the list).
-  std::string w;
-  for (const std::string& x : r.warnings) w += (w.empty() ? "" : " | ") + x;
-  v["warnings"] = w;
+  v["warnings"] = r.warnings;  // a list (in CSV, one field)
   return v;
 }
 
@@ -219,6 +216,11 @@ std::string pair_csv_row(const PairRow& row, const PairResult& r, const std::vec
     if (it->is_number_float()) put_number(out, it->get<double>());
     else if (it->is_number()) out += it->dump();
     else if (it->is_string()) out += detail::csv_field(it->get<std::string>());
+    else if (it->is_array()) {  // the warnings, separated by " | "
+      std::string joined;
+      for (const json& x : *it) joined += (joined.empty() ? "" : " | ") + x.get<std::string>();
+      out += detail::csv_field(joined);
+    }
   }
   return out + "\n";
 }
@@ -232,7 +234,6 @@ std::string pair_json_line(const PairRow& row, const std::vector<std::string>& e
   for (std::size_t k = 0; k < extra_columns.size() && k < row.extra.size(); ++k) j[extra_columns[k]] = row.extra[k];
   const json v = row_values(r, metrics);
   for (auto it = v.begin(); it != v.end(); ++it) j[it.key()] = it.value();
-  j["warnings"] = r.warnings;
   return dump(j, -1) + "\n";
 }
 

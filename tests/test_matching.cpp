@@ -96,17 +96,32 @@ TEST(Matching, MaximumDistanceLimitsTheSearch) {
   EXPECT_NEAR(index.closest(Vec3(0, 0, 3), 2.5).distance, 2.0, 1e-12);
 }
 
+namespace {
+
+// Each vertex of m moved by `shift` and a uniform jitter in [-jitter, jitter]
+// per coordinate, and its distance to the vertex: a bound on its distance to m.
+struct MovedVertices {
+  std::vector<Vec3> points;
+  std::vector<double> bounds;
+};
+MovedVertices moved_vertices(const Mesh& m, const Vec3& shift, double jitter, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  MovedVertices r;
+  for (const Vec3& p : m.points) {
+    r.points.push_back(p + shift + Vec3(u(rng), u(rng), u(rng)));
+    r.bounds.push_back((r.points.back() - p).norm());
+  }
+  return r;
+}
+
+}  // namespace
+
 TEST(Matching, DistanceBoundsGiveTheSameAnswer) {
   const Mesh m = test::torus(2.0, 0.7, 40, 20);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-0.05, 0.05);
-  std::vector<Vec3> q;
-  std::vector<double> bounds;
-  for (std::size_t v = 0; v < m.points.size(); ++v) {
-    q.push_back(m.points[v] + Vec3(u(rng), u(rng), u(rng)));
-    // Any surface point bounds the distance: here the vertex itself, or none.
-    bounds.push_back(v % 3 == 0 ? std::numeric_limits<double>::infinity() : (q.back() - m.points[v]).norm());
-  }
+  // Any surface point bounds the distance: here the vertex itself, or none.
+  auto [q, bounds] = moved_vertices(m, Vec3::Zero(), 0.05, 3);
+  for (std::size_t v = 0; v < bounds.size(); v += 3) bounds[v] = std::numeric_limits<double>::infinity();
   const SurfaceIndex index(m);
   const auto plain = project_points(index, q);
   const auto bounded = project_points(index, q, {}, bounds);
@@ -122,14 +137,7 @@ TEST(Matching, DistanceBoundsGiveTheSameAnswer) {
 // search; the same answers, ties to the preferred vertex included.
 TEST(Matching, BoundsOfACopyMovedAsAWholeGiveTheSameAnswer) {
   const Mesh m = test::torus(2.0, 0.7, 120, 60);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-0.01, 0.01);
-  std::vector<Vec3> q;
-  std::vector<double> bounds;
-  for (std::size_t v = 0; v < m.points.size(); ++v) {
-    q.push_back(m.points[v] + Vec3(0.3 + u(rng), 0.2 + u(rng), u(rng)));
-    bounds.push_back((q.back() - m.points[v]).norm());
-  }
+  auto [q, bounds] = moved_vertices(m, Vec3(0.3, 0.2, 0.0), 0.01, 5);
   q[17] = m.points[17];  // on its own vertex: a tie among its triangles, to the preferred one
   bounds[17] = 0;
   const SurfaceIndex index(m);

@@ -109,6 +109,14 @@ class PairReference {
   // in place while it runs instead of copied (compare_pair_in_place), and
   // put back, bit for bit, when it returns (run_pairs).
   PairResult compare_in_place(Mesh& distorted) const;
+  // One row of run_pairs: the file `distorted` read (options.read) and
+  // compared in place, with the reference's reading warnings and then its
+  // own after the comparison's, each once; a file that cannot be read, a pair
+  // that cannot be compared or memory that runs out is the result's error,
+  // not thrown. Sets `distorted` and `seconds` (reading included), not
+  // `reference`; `read`, where given, receives the mesh (null if unread).
+  PairResult compare_file(const std::string& distorted, const std::vector<std::string>& reference_warnings,
+                          std::unique_ptr<Mesh>* read = nullptr) const;
 
  private:
   struct Impl;
