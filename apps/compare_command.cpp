@@ -143,7 +143,9 @@ void print_summary(const PairResult& r, const CompareArgs& a, const std::map<std
     const CompareResult& c = *r.tpdm;
     std::printf("radius  %.6g (%g x reference diagonal), %.1f vertices per ball\n", c.radius, o.radius_ratio,
                 c.mean_ball_vertices);
-    if (c.misprojected) std::printf("repaired %zu vertices that project onto another component\n", c.misprojected);
+    if (c.misprojected)
+      std::printf("repaired %zu %s onto another component\n", c.misprojected,
+                  c.misprojected == 1 ? "vertex that projects" : "vertices that project");
     if (o.weld) std::printf("welded  %zu + %zu coincident vertices\n", c.welded_reference, c.welded_distorted);
   }
   if (r.msdm2 && std::isnan(r.msdm2->reverse))

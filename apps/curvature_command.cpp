@@ -43,7 +43,8 @@ int run_curvature(const CurvatureArgs& a, const Context& ctx) {
     out += '\n';
   }
   emit(a.csv, out);
-  if (a.csv != "-" && !ctx.quiet) std::fprintf(stderr, "tpdm: wrote %zu rows to %s\n", f.size(), a.csv.c_str());
+  if (a.csv != "-" && !ctx.quiet)
+    std::fprintf(stderr, "tpdm: wrote %zu row%s to %s\n", f.size(), f.size() == 1 ? "" : "s", a.csv.c_str());
   return kOk;
 }
 

@@ -101,7 +101,7 @@ int run_eval(const EvalArgs& a, const Context& ctx) {
     if (t.fits[mi])
       std::printf("fit %s: a = %.4g, b = %.4g, residual %.4g\n", metric_name(t.metrics[mi]), t.fits[mi]->a, t.fits[mi]->b,
                   t.fits[mi]->residual);
-  std::printf("%zu rows evaluated, %zu skipped\n", evaluated, t.skipped);
+  std::printf("%zu row%s evaluated, %zu skipped\n", evaluated, evaluated == 1 ? "" : "s", t.skipped);
   if (std::any_of(t.overall.begin(), t.overall.end(), [](const Correlation& c) { return std::isnan(c.plcc) || std::isnan(c.srocc); }))
     std::printf("undef: the correlation is undefined (fewer than 2 rows, or a constant column)\n");
   return kOk;

@@ -19,6 +19,7 @@
 #include "tpdm/statistics.hpp"
 #include "tpdm/tensor_distance.hpp"
 #include "ball_share.hpp"
+#include "counted.hpp"
 #include "scaling.hpp"
 #include "unchanged_balls.hpp"
 
@@ -37,10 +38,9 @@ void require(bool ok, const std::string& what) {
 std::string edge_warning(const char* which, const Adjacency& adj) {
   const EdgeCounts c = count_edges(adj);
   if (c.non_manifold == 0 && c.inconsistent == 0) return {};
-  std::ostringstream s;
-  s << which << " mesh: " << c.non_manifold << " non-manifold edges and " << c.inconsistent
-    << " edges between triangles of opposite orientation carry no dihedral angle";
-  return s.str();
+  return std::string(which) + " mesh: " + detail::counted(c.non_manifold, "non-manifold edge", "non-manifold edges") +
+         " and " + detail::counted(c.inconsistent, "edge", "edges") +
+         " between triangles of opposite orientation carry no dihedral angle";
 }
 
 }  // namespace
@@ -83,8 +83,8 @@ const Mesh& cleaned(const Mesh& in, Mesh& copy, const char* which, std::vector<s
   if (n == 0) return in;
   copy = in;
   drop_degenerate_triangles(copy);
-  warnings.push_back(std::string(which) + " mesh: ignoring " + std::to_string(n) +
-                     " degenerate triangles (repeated vertex or zero area)");
+  warnings.push_back(std::string(which) + " mesh: ignoring " +
+                     detail::counted(n, "degenerate triangle", "degenerate triangles") + " (repeated vertex or zero area)");
   return copy;
 }
 

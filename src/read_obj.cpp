@@ -3,6 +3,7 @@
 // it. Other statements are ignored.
 #include <vector>
 
+#include "counted.hpp"
 #include "reading_detail.hpp"
 
 namespace tpdm::detail {
@@ -27,11 +28,11 @@ Mesh parse_obj(std::string_view bytes, const std::string& name, ReadReport* repo
         long long v = parse_integer(in, tok, "a vertex index");
         if (v < 0) v = nv + v + 1;  // relative reference
         if (v < 1 || v > nv)
-          in.fail("vertex index " + std::string(tok.substr(0, 40)) + " out of range (" + std::to_string(nv) +
-                  " vertices defined so far)");
+          in.fail("vertex index " + std::string(tok.substr(0, 40)) + " out of range (" +
+                  counted(std::size_t(nv), "vertex", "vertices") + " defined so far)");
         polygon.push_back(static_cast<Index>(v - 1));
       }
-      if (polygon.size() < 3) in.fail("face with " + std::to_string(polygon.size()) + " vertices (at least 3 needed)");
+      if (polygon.size() < 3) in.fail("face with " + counted(polygon.size(), "vertex", "vertices") + " (at least 3 needed)");
       builder.add_polygon(polygon);
     }
     in.next_line();

@@ -2,6 +2,7 @@
 // Tokens may be spread over lines; '#' starts a comment.
 #include <vector>
 
+#include "counted.hpp"
 #include "memory_check.hpp"
 #include "reading_detail.hpp"
 
@@ -40,7 +41,7 @@ Mesh parse_off(std::string_view bytes, const std::string& name, ReadReport* repo
   in.next_line();
   for (std::size_t i = 0; i < nv; ++i) {
     in.skip_space_and_comments();
-    if (in.at_end()) in.fail("truncated file: expected " + std::to_string(nv) + " vertices, found " + std::to_string(i));
+    if (in.at_end()) in.fail("truncated file: expected " + counted(nv, "vertex", "vertices") + ", found " + std::to_string(i));
     Vec3 p;
     for (int k = 0; k < 3; ++k) p[k] = parse_coordinate(in, in.token_on_line(), "a vertex coordinate");
     builder.add_point(p);
@@ -49,9 +50,10 @@ Mesh parse_off(std::string_view bytes, const std::string& name, ReadReport* repo
   std::vector<Index> polygon;
   for (std::size_t f = 0; f < nf; ++f) {
     in.skip_space_and_comments();
-    if (in.at_end()) in.fail("truncated file: expected " + std::to_string(nf) + " faces, found " + std::to_string(f));
+    if (in.at_end()) in.fail("truncated file: expected " + counted(nf, "face", "faces") + ", found " + std::to_string(f));
     const long long n = parse_integer(in, in.token_on_line(), "a face size");
-    if (n < 3) in.fail("face with " + std::to_string(n) + " vertices (at least 3 needed)");
+    if (n < 0) in.fail("face with " + std::to_string(n) + " vertices");
+    if (n < 3) in.fail("face with " + counted(std::size_t(n), "vertex", "vertices") + " (at least 3 needed)");
     if (static_cast<unsigned long long>(n) > bytes.size()) in.fail("face size too large");
     polygon.clear();
     for (long long k = 0; k < n; ++k) {

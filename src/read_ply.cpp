@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "counted.hpp"
 #include "memory_check.hpp"
 #include "reading_detail.hpp"
 
@@ -363,7 +364,8 @@ Mesh parse_ply(std::string_view bytes, const std::string& name, ReadReport* repo
         const bool indices = is_face && ki == l.indices;
         const bool strip = is_strip && ki == l.strip_indices;
         if (count < 0 || count > static_cast<double>(bytes.size())) src.fail("bad list count " + std::to_string(count));
-        if (indices && count < 3) src.fail("face with " + std::to_string(static_cast<long long>(count)) + " vertices (at least 3 needed)");
+        if (indices && count < 3)
+          src.fail("face with " + counted(static_cast<std::size_t>(count), "vertex", "vertices") + " (at least 3 needed)");
         if (indices || strip) polygon.clear();
         for (std::size_t j = 0; j < static_cast<std::size_t>(count); ++j) {
           const double v = src.next(prop.type, indices || strip ? "a vertex index" : "a list value", indices || strip);

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "counted.hpp"
 #include "memory_check.hpp"
 #include "reading_detail.hpp"
 
@@ -75,14 +76,14 @@ Mesh parse_binary(std::string_view bytes, const std::string& name, ReadReport* r
   if (bytes.size() < 84) throw_input_error(name, 0, "truncated file: binary STL shorter than its 84-byte header");
   const std::uint32_t n = read_le32(bytes.data() + 80);
   if (84 + 50ull * n > bytes.size())
-    throw_input_error(name, 0, "truncated file: binary STL announces " + std::to_string(n) + " facets, file holds " +
+    throw_input_error(name, 0, "truncated file: binary STL announces " + counted(n, "facet", "facets") + ", file holds " +
                                    std::to_string((bytes.size() - 84) / 50));
   require_memory(std::size_t{n} * (sizeof(Triangle) + 2 * sizeof(Vec3)), name, "the facets its header announces");
   MeshBuilder builder(name);
   builder.reserve(n / 2 + 3, n);
   if (const std::size_t extra = bytes.size() - 84 - 50ull * n; extra > 0)
-    builder.warn(name + ": ignoring " + std::to_string(extra) + " bytes after the last of the " + std::to_string(n) +
-                 " facets");
+    builder.warn(name + ": ignoring " + counted(extra, "byte", "bytes") + " after the last of the " +
+                 counted(n, "facet", "facets"));
   Welder welder(builder, 3ull * n);
   const char* p = bytes.data() + 84;
   for (std::uint32_t f = 0; f < n; ++f, p += 50) {
@@ -121,7 +122,7 @@ Mesh parse_ascii(std::string_view bytes, const std::string& name, ReadReport* re
       polygon.push_back(welder.add(p));
     } else if (key == "endfacet") {
       if (!in_facet) in.fail("'endfacet' without 'facet'");
-      if (polygon.size() < 3) in.fail("facet with " + std::to_string(polygon.size()) + " vertices (at least 3 needed)");
+      if (polygon.size() < 3) in.fail("facet with " + counted(polygon.size(), "vertex", "vertices") + " (at least 3 needed)");
       builder.add_polygon(polygon);
       in_facet = false;
     } else if (key == "endsolid") {

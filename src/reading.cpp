@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "counted.hpp"
 #include "memory_check.hpp"
 #include "reading_detail.hpp"
 #include "tpdm/parallel.hpp"
@@ -125,11 +126,11 @@ Mesh MeshBuilder::finish(ReadReport* report) {
     report->unreferenced_vertices = unreferenced;
     report->warnings = std::move(extra_warnings_);
     if (dropped > 0)
-      report->warnings.push_back(name_ + ": dropped " + std::to_string(dropped) +
-                                 " degenerate triangles (repeated vertex or zero area)");
+      report->warnings.push_back(name_ + ": dropped " + counted(dropped, "degenerate triangle", "degenerate triangles") +
+                                 " (repeated vertex or zero area)");
     if (unreferenced > 0)
-      report->warnings.push_back(name_ + ": ignoring " + std::to_string(unreferenced) +
-                                 " vertices that no face uses");
+      report->warnings.push_back(name_ + ": ignoring " + counted(unreferenced, "vertex", "vertices") +
+                                 " that no face uses");
   }
   return std::move(mesh_);
 }

@@ -88,7 +88,7 @@ TEST(BatchCommand, EachRowsWarningsInItsRowAndOnStandardErrorWithItsLine) {
   const std::vector<std::string> w = rows[1]["warnings"].get<std::vector<std::string>>();
   ASSERT_EQ(w.size(), 2u) << rows[1];
   EXPECT_NE(w[0].find("do not look aligned"), std::string::npos) << w[0];
-  EXPECT_NE(w[1].find("moved.ply: ignoring 1 vertices that no face uses"), std::string::npos) << w[1];
+  EXPECT_NE(w[1].find("moved.ply: ignoring 1 vertex that no face uses"), std::string::npos) << w[1];
   for (const std::string& x : w) EXPECT_NE(r.err.find("tpdm: warning: " + table + ":3: " + x + "\n"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find(table + ":2: "), std::string::npos) << r.err;
   // In CSV, one field: the warnings separated by " | ".

@@ -191,7 +191,7 @@ TEST(CompareCommand, SeveralDistortedMeshesWarningsNameTheirFile) {
   const Outcome r = run_tpdm({"compare", kBimba, noisy, far, "--csv", "-"}, dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("tpdm: warning: " + far + ": the meshes do not look aligned"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("tpdm: warning: " + far + ": ignoring 1 vertices that no face uses\n"), std::string::npos)
+  EXPECT_NE(r.err.find("tpdm: warning: " + far + ": ignoring 1 vertex that no face uses\n"), std::string::npos)
       << r.err;  // named once: reading's warning has the file already
   EXPECT_EQ(r.err.find(noisy), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find(far + ": " + far), std::string::npos) << r.err;

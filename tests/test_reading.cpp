@@ -212,6 +212,16 @@ TEST(Reading, DegenerateFacesAreDroppedAndUnreferencedVerticesCounted) {
   EXPECT_NE(report.warnings[0].find("dropped 2 degenerate"), std::string::npos);
 }
 
+TEST(Reading, OneDroppedFaceAndOneUnusedVertexAreSaidInTheSingular) {
+  TempDir dir;
+  ReadReport report;
+  read_mesh(dir.write("one.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n9 9 9\n3 0 1 2\n3 0 0 2\n"), &report);
+  ASSERT_EQ(report.warnings.size(), 2u);
+  EXPECT_NE(report.warnings[0].find("one.off: dropped 1 degenerate triangle ("), std::string::npos) << report.warnings[0];
+  EXPECT_NE(report.warnings[1].find("one.off: ignoring 1 vertex that no face uses"), std::string::npos)
+      << report.warnings[1];
+}
+
 TEST(ReadingErrors, MissingFileAndUnknownFormat) {
   TempDir dir;
   try {

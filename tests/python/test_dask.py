@@ -69,7 +69,7 @@ def test_the_rows_of_tpdm_batch(table, cluster):
     assert out[0]["codec"] == "noise, 1"
     assert out[0]["warnings"] == []
     moved = out[7]["warnings"]
-    assert len(moved) == 2 and "do not look aligned" in moved[0] and "ignoring 1 vertices" in moved[1], moved
+    assert len(moved) == 2 and "do not look aligned" in moved[0] and "ignoring 1 vertex " in moved[1], moved
     assert " | ".join(moved) in out.csv
     # Each of the two references prepared once (a row on a worker that lacks its reference adds one).
     assert 2 <= out.prepared <= 2 + 7
