@@ -662,6 +662,10 @@ int main(int argc, char** argv) {
     const char* msdm2 = "MEPP2's neighbourhoods (up to 0.02 of the box) hold ~720 vertices at 1M; this pair's noise "
                         "(0.001 of the diagonal, half an edge) makes it about 1.25x dearer than the file pair's (0.0002), "
                         "which meets 10 s in one direction (fourteenth session)";
+    const char* msdm2_both = "both directions walk the neighbourhoods (~720 vertices each at 1M) of both meshes, "
+                             "twice one direction's work; one walk serving both sides measured 1.17x slower (fifteenth "
+                             "session), and neighbourhoods from a grid checked by support 2.3x slower than the walk "
+                             "(twenty-third; docs/performance.md)";
     std::vector<Target> targets;
     auto near_1m = [](const json& j) {
       const double v = j.value("vertices", 0.0);
@@ -697,7 +701,7 @@ int main(int argc, char** argv) {
       targets.push_back({"[16] MSDM2 one direction, 1M in memory (s)", m["msdm2_one_direction_seconds"], 10.0, false,
                          msdm2});
       targets.push_back({"[16] MSDM2 both directions, 1M in memory (s)", m["msdm2_both_directions_seconds"], 10.0,
-                         false, msdm2});
+                         false, msdm2_both});
     }
     if (!targets.empty())
       std::printf("\ntargets measured in this run ([issue.item])\n%-46s %9s %9s\n", "", "measured", "limit");
