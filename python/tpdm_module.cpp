@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "tpdm/tpdm.hpp"
 
@@ -36,20 +38,50 @@ const char* exception_name(ErrorCode code) {
 
 // ---- meshes ------------------------------------------------------------------
 
-// A mesh from arrays: V float64 (n, 3), F int32, int64 or uint32 (m, 3), both
-// C-contiguous; copied once into the library's arrays and checked.
-Mesh mesh_from_arrays(const py::array& v, const py::array& f) {
-  if (v.ndim() != 2 || v.shape(1) != 3)
-    input_error("vertices: expected an array of shape (n, 3), got " + std::string(py::str(py::tuple(py::cast(std::vector<py::ssize_t>(v.shape(), v.shape() + v.ndim()))))));
-  if (f.ndim() != 2 || f.shape(1) != 3)
-    input_error("faces: expected an array of shape (m, 3), got " + std::string(py::str(py::tuple(py::cast(std::vector<py::ssize_t>(f.shape(), f.shape() + f.ndim()))))));
-  if (!v.dtype().is(py::dtype::of<double>()))
-    input_error("vertices: expected dtype float64, got " + std::string(py::str(v.dtype())));
-  const bool i32 = f.dtype().is(py::dtype::of<std::int32_t>()), i64 = f.dtype().is(py::dtype::of<std::int64_t>()),
-             u32 = f.dtype().is(py::dtype::of<std::uint32_t>());
-  if (!i32 && !i64 && !u32) input_error("faces: expected dtype int32, int64 or uint32, got " + std::string(py::str(f.dtype())));
-  if (!(v.flags() & py::array::c_style)) input_error("vertices: not C-contiguous (numpy.ascontiguousarray makes a copy that is)");
-  if (!(f.flags() & py::array::c_style)) input_error("faces: not C-contiguous (numpy.ascontiguousarray makes a copy that is)");
+// The array with its elements in the machine's byte order, and float16 as
+// float64 (both exact; a copy, made only for those).
+py::array native(const py::array& a) {
+  const py::dtype t = a.dtype();
+  if (t.kind() == 'f' && t.itemsize() == 2) return a.attr("astype")("float64");
+  const char order = t.attr("byteorder").cast<std::string>().at(0);
+  if (order == '=' || order == '|') return a;
+  return a.attr("astype")(t.attr("newbyteorder")("="));
+}
+
+// f(T{}) for the array's element type T among the real types NumPy has a C
+// type for (float64, float32, and the integers of 8 to 64 bits); false for
+// any other (complex, bool, float128, object).
+template <class F>
+bool with_element_type(const py::dtype& t, F&& f) {
+  const char kind = t.kind();
+  const py::ssize_t size = t.itemsize();
+  if (kind == 'f' && size == 8) return f(double{}), true;
+  if (kind == 'f' && size == 4) return f(float{}), true;
+  if (kind == 'i' && size == 1) return f(std::int8_t{}), true;
+  if (kind == 'i' && size == 2) return f(std::int16_t{}), true;
+  if (kind == 'i' && size == 4) return f(std::int32_t{}), true;
+  if (kind == 'i' && size == 8) return f(std::int64_t{}), true;
+  if (kind == 'u' && size == 1) return f(std::uint8_t{}), true;
+  if (kind == 'u' && size == 2) return f(std::uint16_t{}), true;
+  if (kind == 'u' && size == 4) return f(std::uint32_t{}), true;
+  if (kind == 'u' && size == 8) return f(std::uint64_t{}), true;
+  return false;
+}
+
+std::string shape_of(const py::array& a) {
+  return py::str(py::tuple(py::cast(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()))));
+}
+
+// A mesh from arrays: V (n, 3) of floats or integers, F (m, 3) of integers,
+// in any layout (strides) and byte order; copied once into the library's
+// arrays, each value exactly (an integer coordinate beyond 2^53, which
+// float64 would round, is an error), and checked.
+Mesh mesh_from_arrays(const py::array& vertices, const py::array& faces) {
+  if (vertices.ndim() != 2 || vertices.shape(1) != 3)
+    input_error("vertices: expected an array of shape (n, 3), got " + shape_of(vertices));
+  if (faces.ndim() != 2 || faces.shape(1) != 3) input_error("faces: expected an array of shape (m, 3), got " + shape_of(faces));
+  const py::array v = native(vertices), f = native(faces);
+  const std::string vt = py::str(vertices.dtype()), ft = py::str(faces.dtype());
   const std::size_t n = static_cast<std::size_t>(v.shape(0)), m = static_cast<std::size_t>(f.shape(0));
   if (n == 0) input_error("empty mesh: no vertices");
   if (m == 0) input_error("empty mesh: no faces");
@@ -57,23 +89,50 @@ Mesh mesh_from_arrays(const py::array& v, const py::array& f) {
   Mesh mesh;
   mesh.points.resize(n);
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
-  std::memcpy(static_cast<void*>(mesh.points.data()), v.data(), n * 3 * sizeof(double));
+  const bool known = with_element_type(v.dtype(), [&](auto zero) {
+    using T = decltype(zero);
+    if constexpr (std::is_same_v<T, double>)
+      if (v.flags() & py::array::c_style) {
+        std::memcpy(static_cast<void*>(mesh.points.data()), v.data(), n * 3 * sizeof(double));
+        return;
+      }
+    const auto a = v.unchecked<T, 2>();
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const T x = a(static_cast<py::ssize_t>(i), k);
+        if constexpr (std::is_integral_v<T> && sizeof(T) == 8) {
+          bool exact = x <= T{1} << 53;
+          if constexpr (std::is_signed_v<T>) exact = exact && x >= -(T{1} << 53);
+          if (!exact)
+            input_error("vertices: row " + std::to_string(i) + " has the integer coordinate " + std::to_string(x) +
+                        ", which float64 cannot hold exactly");
+        }
+        mesh.points[i][k] = static_cast<double>(x);
+      }
+  });
+  if (!known && v.dtype().kind() == 'f')
+    input_error("vertices: dtype " + vt + " would be rounded to float64 (vertices.astype(numpy.float64) if that is meant)");
+  if (!known) input_error("vertices: expected a float or integer dtype (float64, float32, int, uint), got " + vt);
   for (std::size_t i = 0; i < n; ++i)
     if (!mesh.points[i].allFinite()) input_error("vertices: row " + std::to_string(i) + " is not finite");
   mesh.triangles.resize(m);
-  auto take = [&](auto* data) {
-    for (std::size_t t = 0; t < m; ++t)
-      for (int k = 0; k < 3; ++k) {
-        const long long x = static_cast<long long>(data[3 * t + static_cast<std::size_t>(k)]);
-        if (x < 0 || static_cast<std::size_t>(x) >= n)
-          input_error("faces: row " + std::to_string(t) + " has vertex index " + std::to_string(x) + " out of range [0, " +
-                      std::to_string(n) + ")");
-        mesh.triangles[t][static_cast<std::size_t>(k)] = static_cast<Index>(x);
-      }
-  };
-  if (i32) take(static_cast<const std::int32_t*>(f.data()));
-  else if (i64) take(static_cast<const std::int64_t*>(f.data()));
-  else take(static_cast<const std::uint32_t*>(f.data()));
+  const bool integral = f.dtype().kind() != 'f' && with_element_type(f.dtype(), [&](auto zero) {
+    using T = decltype(zero);
+    if constexpr (std::is_integral_v<T>) {
+      const auto a = f.unchecked<T, 2>();
+      for (std::size_t t = 0; t < m; ++t)
+        for (int k = 0; k < 3; ++k) {
+          const T x = a(static_cast<py::ssize_t>(t), k);
+          bool negative = false;
+          if constexpr (std::is_signed_v<T>) negative = x < 0;
+          if (negative || static_cast<std::uint64_t>(x) >= n)
+            input_error("faces: row " + std::to_string(t) + " has vertex index " + std::to_string(x) + " out of range [0, " +
+                        std::to_string(n) + ")");
+          mesh.triangles[t][static_cast<std::size_t>(k)] = static_cast<Index>(x);
+        }
+    }
+  });
+  if (!integral) input_error("faces: expected an integer dtype (int or uint), got " + ft);
   Vec3 lo = mesh.points[0], hi = lo;
   for (const Vec3& p : mesh.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   if (!(hi - lo).allFinite()) input_error("vertices: coordinates span more than the largest double");

@@ -157,17 +157,48 @@ def test_write_mesh_round_trip_and_atomic(tmp_path):
     assert not [p for p in os.listdir(tmp_path) if ".tpdm-" in p]
 
 
+def test_arrays_of_any_exact_dtype_layout_and_byte_order_give_the_float64_arrays_bits():
+    V, F = tpdm.read_mesh(COW)
+    D = tpdm.degrade((V, F), noise=0.001)
+    expected = tpdm.compare((V, F), D)
+    W = np.zeros((len(V), 6))
+    W[:, ::2] = V
+    G = np.zeros((len(F), 6), dtype=np.int64)
+    G[:, 1::2] = F
+    same = {
+        "Fortran order": (np.asfortranarray(V), np.asfortranarray(F)),
+        "strided views": (W[:, ::2], G[:, 1::2]),
+        "big-endian": (V.astype(">f8"), F.astype(">i4")),
+        "uint16 faces": (V, F.astype(np.uint16)),
+        "uint64 faces": (V, F.astype(np.uint64)),
+        "lists": (V.tolist(), F.tolist()),
+    }
+    for what, mesh in same.items():
+        r = tpdm.compare(mesh, D)
+        assert r.tpdm == expected.tpdm and np.array_equal(r.ltpdm, expected.ltpdm), what
+    # Narrower types are widened exactly: the bits of the same values in float64.
+    widened = {
+        "float32": V.astype(np.float32),
+        "float16": V.astype(np.float16),
+        "int32": np.round(V * 1000).astype(np.int32),
+        "int64": np.round(V * 1000).astype(np.int64),
+    }
+    for what, v in widened.items():
+        assert tpdm.compare((v, F), D).tpdm == tpdm.compare((v.astype(np.float64), F), D).tpdm, what
+
+
 def test_each_bad_array_raises_and_none_crashes():
     V, F = tpdm.read_mesh(COW)
     bad = {
         "shape": (V[:, :2].copy(), F),
         "faces shape": (V, F[:, :2].copy()),
-        "dtype": (V.astype(np.float32), F),
+        "dtype": (V.astype(np.complex128), F),
+        "rounded dtype": (V.astype(np.longdouble), F),
         "faces dtype": (V, F.astype(np.float64)),
+        "inexact integer": (np.where(np.arange(len(V))[:, None] == 5, 2**60, np.round(V).astype(np.int64)), F),
         "NaN": (np.where(np.arange(len(V))[:, None] == 7, np.nan, V), F),
         "index out of range": (V, np.where(F == F.max(), len(V), F)),
         "negative index": (V, np.where(F == 0, -1, F)),
-        "not contiguous": (np.asfortranarray(V), F),
         "empty": (V[:0], F[:0]),
         "no faces": (V, F[:0]),
     }
@@ -180,8 +211,10 @@ def test_each_bad_array_raises_and_none_crashes():
         messages[what] = str(e.value)
     assert "row 7 is not finite" in messages["NaN"]
     assert "out of range" in messages["index out of range"]
-    assert "C-contiguous" in messages["not contiguous"]
-    assert "float64" in messages["dtype"]
+    assert "complex128" in messages["dtype"] and "integer dtype" in messages["faces dtype"]
+    if np.dtype(np.longdouble).itemsize > 8:  # float128 here; on some platforms longdouble is float64
+        assert "would be rounded" in messages["rounded dtype"]
+    assert "row 5" in messages["inexact integer"] and "exactly" in messages["inexact integer"]
     with pytest.raises(TypeError, match="radius_ratio"):
         tpdm.compare(COW, COW, radius_ration=0.01)
     with pytest.raises(tpdm.UsageError, match="radius ratio"):
