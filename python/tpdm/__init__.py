@@ -1,7 +1,7 @@
 """tpdm: how visible is the difference between a reference triangle mesh and a processed one?
 
 The Tensor-based Perceptual Distance Measure (Torkhani, Wang and Chassery, 2014), the classical Hausdorff
-and RMS distances, on NumPy arrays, trimesh or Open3D meshes or files (OFF, OBJ, PLY, STL):
+and RMS distances, on NumPy arrays, trimesh, Open3D, PyVista or meshio meshes, or files (OFF, OBJ, PLY, STL):
 
     import tpdm
     r = tpdm.compare("reference.ply", "processed.ply")   # or (V, F) pairs, or mesh objects

@@ -108,6 +108,22 @@ class Open3DLike:
         self.triangles = Open3DVector(F)
 
 
+class PyVistaLike:
+    """What pyvista.PolyData offers: .points (float32 by default) and .faces, [3, a, b, c, 3, ...] flat."""
+
+    def __init__(self, V, F):
+        self.points = V.astype(np.float32)
+        self.faces = np.hstack([np.full((len(F), 1), 3), F]).ravel()
+
+
+class MeshioLike:
+    """What meshio.Mesh offers: .points and .cells_dict (cell type -> array)."""
+
+    def __init__(self, V, cells):
+        self.points = V
+        self.cells_dict = cells
+
+
 def test_mesh_objects_by_duck_typing(noisy_files):
     ref, noisy = noisy_files
     V, F = tpdm.read_mesh(ref)
@@ -115,6 +131,16 @@ def test_mesh_objects_by_duck_typing(noisy_files):
     expected = tpdm.compare(ref, noisy[0]).tpdm
     assert tpdm.compare(TrimeshLike(V, F), TrimeshLike(W, G)).tpdm == expected
     assert tpdm.compare(Open3DLike(V, F), Open3DLike(W, G)).tpdm == expected
+    lines = np.array([[0, 1]])
+    assert tpdm.compare(MeshioLike(V, {"triangle": F, "line": lines}), MeshioLike(W, {"triangle": G})).tpdm == expected
+    V32, W32 = V.astype(np.float32).astype(np.float64), W.astype(np.float32).astype(np.float64)
+    assert tpdm.compare(PyVistaLike(V, F), PyVistaLike(W, G)).tpdm == tpdm.compare((V32, F), (W32, G)).tpdm
+    quads = PyVistaLike(V, F)
+    quads.faces = np.concatenate([[4, 0, 1, 2, 3], quads.faces])
+    with pytest.raises(tpdm.InputError, match="triangulate"):
+        tpdm.compare(quads, ref)
+    with pytest.raises(tpdm.InputError, match="quad"):
+        tpdm.compare(MeshioLike(V, {"triangle": F, "quad": np.array([[0, 1, 2, 3]])}), ref)
     with pytest.raises(TypeError, match="a mesh is a path"):
         tpdm.compare(42, ref)
 
