@@ -51,9 +51,23 @@ double min_timed(int n, F&& f) {
   return best;
 }
 
+// The peak resident memory of this process since it was started (VmHWM):
+// the ru_maxrss that wait4 gives for a child also counts the resident memory
+// of the parent that spawned it, up to the exec.
+double own_peak_mb() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return -1;
+  char line[256];
+  double kb = -1;
+  while (std::fgets(line, sizeof line, f))
+    if (std::strncmp(line, "VmHWM:", 6) == 0) kb = std::atof(line + 6);
+  std::fclose(f);
+  return kb / 1024.0;
+}
+
 // Runs `tpdm_bench --child-compare REF DIST MAP RATIO` (compare_files in a fresh
 // process, as `tpdm compare` runs: its own memory, no thread pool inherited
-// through fork); returns its JSON and its peak resident memory.
+// through fork); returns its JSON, with its own peak resident memory.
 json in_child(const std::string& ref_path, const std::string& dist_path, const std::string& map_path,
               double radius_ratio = 0) {
   int fd[2];
@@ -84,7 +98,8 @@ json in_child(const std::string& ref_path, const std::string& dist_path, const s
   rusage usage{};
   wait4(pid, &status, 0, &usage);
   json j = text.empty() ? json{{"error", "child failed"}} : json::parse(text);
-  j["peak_memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  if (!j.contains("peak_memory_mb") || !(j["peak_memory_mb"].get<double>() > 0))
+    j["peak_memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   return j;
 }
 
@@ -202,7 +217,9 @@ int main(int argc, char** argv) {
   if (argc == 6 && std::string(argv[1]) == "--child-compare") {
     std::string out;
     try {
-      out = compare_files(argv[2], argv[3], argv[4], std::atof(argv[5])).dump();
+      json j = compare_files(argv[2], argv[3], argv[4], std::atof(argv[5]));
+      j["peak_memory_mb"] = own_peak_mb();
+      out = j.dump();
     } catch (const std::exception& e) {
       out = json{{"error", e.what()}}.dump();
     }
