@@ -202,6 +202,20 @@ TPDM_CLONES void crossing_roots(const double* qa, const double* qb, const double
   }
 }
 
+// One scale's m vertex samples: their squared distances times g (their
+// weights' exponents) and their values, from each vertex's row of `stride`
+// values (value1 and value2 point at the scale's two columns). Apart from
+// the crossings, so that the loops vectorise (the values gathered).
+TPDM_CLONES void vertex_samples(std::size_t m, const Index* vertex, const double* d1, const double* d2, double g,
+                                const double* value1, const double* value2, std::size_t stride, double* w1,
+                                double* w2, double* c1, double* c2) {
+  for (std::size_t j = 0; j < m; ++j) w1[j] = d1[j] * g, w2[j] = d2[j] * g;
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::size_t row = std::size_t(vertex[j]) * stride;
+    c1[j] = value1[row], c2[j] = value2[row];
+  }
+}
+
 // The Gaussian-weighted statistics of one scale's m samples (MEPP2's
 // compute_statistics): the weights' sums, the weighted means, the weighted
 // squared deviations and the deviations' products with the second weights.
@@ -286,11 +300,9 @@ void add_scales(const Mesh& mesh, const Adjacency& adj, std::span<const std::uin
       k.w1.resize(total), k.w2.resize(total), k.c1.resize(total), k.c2.resize(total);
       for (std::size_t i = 0, at = 0; i < scales; ++i) {
         const double sigma = radii[i] / 2, g = 1 / (2 * sigma * sigma);
-        for (std::size_t j = 0; j < k.vertex_end[i]; ++j, ++at) {
-          const double* x = val + std::size_t(k.vertex[j]) * stride;
-          k.w1[at] = k.d1[j] * g, k.w2[at] = k.d2[j] * g;
-          k.c1[at] = x[i], k.c2[at] = x[scales + i];
-        }
+        vertex_samples(k.vertex_end[i], k.vertex.data(), k.d1.data(), k.d2.data(), g, val + i, val + scales + i,
+                       stride, k.w1.data() + at, k.w2.data() + at, k.c1.data() + at, k.c2.data() + at);
+        at += k.vertex_end[i];
         for (std::size_t j = i ? k.crossing_end[i - 1] : 0; j < k.crossing_end[i]; ++j, ++at) {
           const Index from = k.crossing[j][0], to = k.crossing[j][1];
           const double s = k.s[j];
