@@ -82,6 +82,11 @@ Mesh mesh_from_arrays(const py::array& vertices, const py::array& faces) {
   if (faces.ndim() != 2 || faces.shape(1) != 3) input_error("faces: expected an array of shape (m, 3), got " + shape_of(faces));
   const py::array v = native(vertices), f = native(faces);
   const std::string vt = py::str(vertices.dtype()), ft = py::str(faces.dtype());
+  const auto real = [](const py::dtype& t) { return with_element_type(t, [](auto) {}); };
+  if (!real(v.dtype()) && v.dtype().kind() == 'f')
+    input_error("vertices: dtype " + vt + " would be rounded to float64 (vertices.astype(numpy.float64) if that is meant)");
+  if (!real(v.dtype())) input_error("vertices: expected a float or integer dtype (float64, float32, int, uint), got " + vt);
+  if (!real(f.dtype()) || f.dtype().kind() == 'f') input_error("faces: expected an integer dtype (int or uint), got " + ft);
   const std::size_t n = static_cast<std::size_t>(v.shape(0)), m = static_cast<std::size_t>(f.shape(0));
   if (n == 0) input_error("empty mesh: no vertices");
   if (m == 0) input_error("empty mesh: no faces");
@@ -89,7 +94,7 @@ Mesh mesh_from_arrays(const py::array& vertices, const py::array& faces) {
   Mesh mesh;
   mesh.points.resize(n);
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
-  const bool known = with_element_type(v.dtype(), [&](auto zero) {
+  with_element_type(v.dtype(), [&](auto zero) {
     using T = decltype(zero);
     if constexpr (std::is_same_v<T, double>)
       if (v.flags() & py::array::c_style) {
@@ -110,13 +115,10 @@ Mesh mesh_from_arrays(const py::array& vertices, const py::array& faces) {
         mesh.points[i][k] = static_cast<double>(x);
       }
   });
-  if (!known && v.dtype().kind() == 'f')
-    input_error("vertices: dtype " + vt + " would be rounded to float64 (vertices.astype(numpy.float64) if that is meant)");
-  if (!known) input_error("vertices: expected a float or integer dtype (float64, float32, int, uint), got " + vt);
   for (std::size_t i = 0; i < n; ++i)
     if (!mesh.points[i].allFinite()) input_error("vertices: row " + std::to_string(i) + " is not finite");
   mesh.triangles.resize(m);
-  const bool integral = f.dtype().kind() != 'f' && with_element_type(f.dtype(), [&](auto zero) {
+  with_element_type(f.dtype(), [&](auto zero) {
     using T = decltype(zero);
     if constexpr (std::is_integral_v<T>) {
       const auto a = f.unchecked<T, 2>();
@@ -132,7 +134,6 @@ Mesh mesh_from_arrays(const py::array& vertices, const py::array& faces) {
         }
     }
   });
-  if (!integral) input_error("faces: expected an integer dtype (int or uint), got " + ft);
   Vec3 lo = mesh.points[0], hi = lo;
   for (const Vec3& p : mesh.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   if (!(hi - lo).allFinite()) input_error("vertices: coordinates span more than the largest double");
