@@ -145,6 +145,19 @@ def test_mesh_objects_by_duck_typing(noisy_files):
         tpdm.compare(42, ref)
 
 
+def test_a_mesh_that_meshio_read_and_made():
+    import meshio  # Debian's python3-meshio, installed by scripts/setup
+
+    V, F = tpdm.read_mesh(COW)
+    D = tpdm.degrade((V, F), noise=0.001)
+    read = meshio.read(COW)
+    assert tpdm.compare(read, D).tpdm == tpdm.compare((V, F), D).tpdm
+    made = meshio.Mesh(V, [("triangle", F), ("line", np.array([[0, 1]]))])
+    assert tpdm.compare(made, D).tpdm == tpdm.compare((V, F), D).tpdm
+    with pytest.raises(tpdm.InputError, match="quad"):
+        tpdm.compare(meshio.Mesh(V, [("triangle", F), ("quad", np.array([[0, 1, 2, 3]]))]), D)
+
+
 def test_prepared_reference_gives_the_bits_of_compare(noisy_files):
     ref, noisy = noisy_files
     prepared = tpdm.PreparedReference(ref, metrics=("tpdm", "rms"))
