@@ -27,6 +27,9 @@ def as_mesh(mesh, name="<arrays>", format=None, stream_limit=4 << 30):
         vertices, faces = mesh.points, _meshio_triangles(mesh.cells_dict)
     elif hasattr(mesh, "points") and hasattr(mesh, "faces"):  # pyvista.PolyData
         vertices, faces = mesh.points, _pyvista_triangles(np.asarray(mesh.faces))
+    elif hasattr(mesh, "geometry") and hasattr(mesh, "dump"):  # trimesh.Scene: several meshes, or one in a scene
+        raise TypeError("a trimesh.Scene is not a mesh: trimesh.load(path, force='mesh') or scene.dump(concatenate=True) "
+                        "gives one")
     else:
         raise TypeError(
             "a mesh is a path, a (vertices, faces) pair, or an object with .vertices and .faces (trimesh), "

@@ -143,6 +143,9 @@ def test_mesh_objects_by_duck_typing(noisy_files):
         tpdm.compare(MeshioLike(V, {"triangle": F, "quad": np.array([[0, 1, 2, 3]])}), ref)
     with pytest.raises(TypeError, match="a mesh is a path"):
         tpdm.compare(42, ref)
+    scene = type("Scene", (), {"geometry": {}, "dump": lambda self, concatenate=False: None})()  # trimesh.Scene's
+    with pytest.raises(TypeError, match="force='mesh'"):
+        tpdm.compare(scene, ref)
 
 
 def test_a_mesh_that_meshio_read_and_made():
