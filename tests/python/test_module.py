@@ -235,7 +235,6 @@ def test_each_bad_array_raises_and_none_crashes():
         "shape": (V[:, :2].copy(), F),
         "faces shape": (V, F[:, :2].copy()),
         "dtype": (V.astype(np.complex128), F),
-        "rounded dtype": (V.astype(np.longdouble), F),
         "faces dtype": (V, F.astype(np.float64)),
         "inexact integer": (np.where(np.arange(len(V))[:, None] == 5, 2**60, np.round(V).astype(np.int64)), F),
         "NaN": (np.where(np.arange(len(V))[:, None] == 7, np.nan, V), F),
@@ -244,6 +243,8 @@ def test_each_bad_array_raises_and_none_crashes():
         "empty": (V[:0], F[:0]),
         "no faces": (V, F[:0]),
     }
+    if np.dtype(np.longdouble).itemsize > 8:  # float128 here; on some platforms longdouble is float64
+        bad["rounded dtype"] = (V.astype(np.longdouble), F)
     messages = {}
     for what, (v, f) in bad.items():
         with pytest.raises(tpdm.InputError) as e:
@@ -254,7 +255,7 @@ def test_each_bad_array_raises_and_none_crashes():
     assert "row 7 is not finite" in messages["NaN"]
     assert "out of range" in messages["index out of range"]
     assert "complex128" in messages["dtype"] and "integer dtype" in messages["faces dtype"]
-    if np.dtype(np.longdouble).itemsize > 8:  # float128 here; on some platforms longdouble is float64
+    if "rounded dtype" in bad:
         assert "would be rounded" in messages["rounded dtype"]
     assert "row 5" in messages["inexact integer"] and "exactly" in messages["inexact integer"]
     with pytest.raises(TypeError, match="radius_ratio"):
