@@ -493,7 +493,8 @@ int main(int argc, char** argv) {
 
   // 7. MSDM2 and FMPD (issue 16) of a noisy pair, in memory: FMPD, MSDM2 in
   // MEPP2's direction alone, both directions (what compare --metrics msdm2
-  // computes), and the five metrics together.
+  // computes), and the five metrics together; MSDM2 also with the noise of
+  // section 1's files (0.0002 of the diagonal).
   if (other_metrics) {
     const Mesh ref = bench::bumpy_torus_of_size(metrics_size);
     NoiseOptions noise;
@@ -505,6 +506,9 @@ int main(int argc, char** argv) {
     const double one_s = timed([&] { one = msdm2_direction(dist, ref); });
     Msdm2Result both;
     const double both_s = timed([&] { both = msdm2(ref, dist); });
+    const Mesh light = with_noise(ref);
+    const double light_one_s = timed([&] { msdm2_direction(light, ref); });
+    const double light_both_s = timed([&] { msdm2(ref, light); });
     // The five metrics of compare --metrics tpdm,msdm2,fmpd,hausdorff,rms
     // (compare_pair: they share the meshes' connectivity and indices), and
     // the same five one call each (each builds its own).
@@ -521,11 +525,15 @@ int main(int argc, char** argv) {
                 "(MEPP2's direction), both directions %.2f s; all five metrics %.2f s together (shared structures), "
                 "%.2f s one call each\n",
                 ref.points.size(), f.fmpd, f.unclamped, fmpd_s, one.msdm2, one_s, both_s, together_s, alone_s);
+    std::printf("MSDM2 with the noise of section 1's files (0.0002 of the diagonal): %.2f s (MEPP2's direction), "
+                "both directions %.2f s\n", light_one_s, light_both_s);
     report["other_metrics"] = {{"vertices", ref.points.size()}, {"fmpd", f.fmpd}, {"fmpd_unclamped", f.unclamped},
                                {"fmpd_seconds", fmpd_s},
                                {"msdm2", one.msdm2}, {"msdm2_one_direction_seconds", one_s},
                                {"msdm2_both_directions_seconds", both_s}, {"all_metrics_together_seconds", together_s},
-                               {"all_metrics_one_call_each_seconds", alone_s}};
+                               {"all_metrics_one_call_each_seconds", alone_s},
+                               {"msdm2_files_noise_one_direction_seconds", light_one_s},
+                               {"msdm2_files_noise_both_directions_seconds", light_both_s}};
   }
 
 
@@ -676,9 +684,11 @@ int main(int argc, char** argv) {
     const char* walk = "eq. 1's frontier (crossing edges, cut triangles) and the per-mesh work take >= 0.93 s of each "
                        "field even with a free walk; a patch-local walk measured 1.4x slower (twelfth session); the distorted "
                        "balls from the reference's walk saved at most 3 % (nineteenth; docs/performance.md)";
-    const char* msdm2 = "MEPP2's neighbourhoods (up to 0.02 of the box) hold ~720 vertices at 1M; this pair's noise "
-                        "(0.001 of the diagonal, half an edge) makes it about 1.25x dearer than the file pair's (0.0002), "
-                        "which meets 10 s in one direction (fourteenth session)";
+    const char* msdm2 = "MEPP2's neighbourhoods (up to 0.02 of the box) hold ~700 vertices at 1M; this pair's noise "
+                        "(0.001 of the diagonal, half an edge) makes their walk about 1.25x dearer than with the files' "
+                        "noise (0.0002, two lines below)";
+    const char* msdm2_files = "MEPP2's neighbourhoods (up to 0.02 of the box) hold ~720 vertices at 1M, and their walk, "
+                              "at 1.6 ns per edge examined, is most of the time (docs/performance.md)";
     const char* msdm2_both = "both directions walk the neighbourhoods (~720 vertices each at 1M) of both meshes, "
                              "twice one direction's work; one walk serving both sides measured 1.17x slower (fifteenth "
                              "session), and neighbourhoods from a grid checked by support 2.3x slower than the walk "
@@ -719,6 +729,10 @@ int main(int argc, char** argv) {
                          msdm2});
       targets.push_back({"[16] MSDM2 both directions, 1M in memory (s)", m["msdm2_both_directions_seconds"], 10.0,
                          false, msdm2_both});
+      targets.push_back({"[16] MSDM2 one direction, files' noise (s)", m["msdm2_files_noise_one_direction_seconds"],
+                         10.0, false, msdm2_files});
+      targets.push_back({"[16] MSDM2 both directions, files' noise (s)", m["msdm2_files_noise_both_directions_seconds"],
+                         10.0, false, msdm2_both});
     }
     if (!targets.empty())
       std::printf("\ntargets measured in this run ([issue.item])\n%-46s %9s %9s\n", "", "measured", "limit");
