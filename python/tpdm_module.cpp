@@ -83,9 +83,10 @@ Mesh mesh_from_arrays(const py::array& vertices, const py::array& faces) {
   const py::array v = native(vertices), f = native(faces);
   const std::string vt = py::str(vertices.dtype()), ft = py::str(faces.dtype());
   const auto real = [](const py::dtype& t) { return with_element_type(t, [](auto) {}); };
-  if (!real(v.dtype()) && v.dtype().kind() == 'f')
-    input_error("vertices: dtype " + vt + " would be rounded to float64 (vertices.astype(numpy.float64) if that is meant)");
-  if (!real(v.dtype())) input_error("vertices: expected a float or integer dtype (float64, float32, int, uint), got " + vt);
+  if (!real(v.dtype()))
+    input_error(v.dtype().kind() == 'f'
+                    ? "vertices: dtype " + vt + " would be rounded to float64 (vertices.astype(numpy.float64) if that is meant)"
+                    : "vertices: expected a float or integer dtype (float64, float32, int, uint), got " + vt);
   if (!real(f.dtype()) || f.dtype().kind() == 'f') input_error("faces: expected an integer dtype (int or uint), got " + ft);
   const std::size_t n = static_cast<std::size_t>(v.shape(0)), m = static_cast<std::size_t>(f.shape(0));
   if (n == 0) input_error("empty mesh: no vertices");

@@ -292,7 +292,7 @@ PairResult PairReference::compare_file(const std::string& path, const std::vecto
   } catch (const std::bad_alloc&) {
     failed(path + ": out of memory", ErrorCode::insufficient_memory);
   }
-  r.distorted = info(path, dist ? *dist : Mesh{});
+  r.distorted = dist ? info(path, *dist) : MeshInfo{path, 0, 0};
   r.seconds = since(start);
   if (read) *read = std::move(dist);
   return r;
@@ -349,10 +349,12 @@ std::vector<PairResult> run_pairs(const std::vector<PairRow>& rows, const PairOp
       r.error = row.distorted + ": out of memory";
       r.error_code = ErrorCode::insufficient_memory;
     }
-    if (held_ready) r = held->compare_file(row.distorted, ref_report.warnings, &dist);
-    r.reference = info(row.reference, ref ? *ref : Mesh{});
-    r.distorted = info(row.distorted, dist ? *dist : Mesh{});
-    r.seconds = since(start);
+    if (held_ready)
+      r = held->compare_file(row.distorted, ref_report.warnings, &dist);  // sets r.distorted
+    else
+      r.distorted = {row.distorted, 0, 0};
+    r.reference = ref ? info(row.reference, *ref) : MeshInfo{row.reference, 0, 0};
+    r.seconds = since(start);  // the reference's reading and preparing included
     if (run.done) run.done(i, r, ref.get(), dist.get());
     if (!run.keep_per_vertex && r.tpdm) {
       CompareResult& c = *r.tpdm;
